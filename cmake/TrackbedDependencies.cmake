@@ -1,0 +1,30 @@
+# Finds every third-party dependency (all Debian packages; see scripts/setup.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(urdfdom REQUIRED CONFIG)
+find_package(Spectra REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# CHOLMOD ships neither a CMake config nor a pkg-config file on Debian 12.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+if(NOT TARGET trackbed::cholmod)
+  add_library(trackbed::cholmod INTERFACE IMPORTED)
+  set_target_properties(trackbed::cholmod PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${CHOLMOD_LIBRARY};${SUITESPARSECONFIG_LIBRARY}")
+endif()
+
+# TinyXML 1 (rail tags in URDF files), header-only toml11, CLI11, nlohmann-json.
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+if(NOT TARGET trackbed::tinyxml)
+  add_library(trackbed::tinyxml INTERFACE IMPORTED)
+  set_target_properties(trackbed::tinyxml PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${TINYXML_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${TINYXML_LIBRARY}")
+endif()
+find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)

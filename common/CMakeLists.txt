@@ -1,0 +1,9 @@
+# trackbed_common: input errors and the checked TOML reader shared by every library.
+add_library(trackbed_common STATIC
+  input_error.cpp
+  toml_input.cpp)
+target_include_directories(trackbed_common PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/trackbed>)
+target_include_directories(trackbed_common SYSTEM PUBLIC ${TOML11_INCLUDE_DIR})
+target_compile_options(trackbed_common PRIVATE -Wall -Wextra)

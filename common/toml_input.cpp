@@ -1,0 +1,252 @@
+#include "common/toml_input.h"
+
+#include <toml.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace trackbed {
+
+struct TomlTable::Document {
+    std::string fileName;
+    toml::value root;
+};
+struct TomlTable::Node {
+    const toml::value* value; // points into Document::root (kept alive by doc_)
+};
+
+bool Range::contains(double x) const {
+    if (!std::isfinite(x)) return false;
+    if (minOpen ? !(x > min) : !(x >= min)) return false;
+    if (maxOpen ? !(x < max) : !(x <= max)) return false;
+    return true;
+}
+
+std::string Range::describe() const {
+    const bool hasMin = min > -1e307;
+    const bool hasMax = max < 1e307;
+    std::ostringstream out;
+    if (!hasMin && !hasMax) return "a finite number";
+    if (hasMin && !hasMax) {
+        out << "a number " << (minOpen ? "> " : ">= ") << formatValue(min);
+    } else if (!hasMin) {
+        out << "a number " << (maxOpen ? "< " : "<= ") << formatValue(max);
+    } else {
+        out << "a number in " << (minOpen ? '(' : '[') << formatValue(min) << ", "
+            << formatValue(max) << (maxOpen ? ')' : ']');
+    }
+    return out.str();
+}
+
+TomlTable::TomlTable(std::shared_ptr<Document> doc, std::shared_ptr<const Node> node,
+                     std::string path)
+    : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)),
+      read_(std::make_shared<std::set<std::string>>()) {}
+
+TomlTable TomlTable::parseFile(const std::string& path) {
+    auto doc = std::make_shared<Document>();
+    doc->fileName = path;
+    try {
+        doc->root = toml::parse(path);
+    } catch (const toml::syntax_error& e) {
+        throw InputError(path + ": TOML syntax error:\n" + e.what());
+    } catch (const std::runtime_error& e) {
+        throw InputError(path + ": cannot read file: " + e.what());
+    }
+    if (!doc->root.is_table()) throw InputError(path + ": expected a TOML table at top level");
+    auto node = std::make_shared<Node>(Node{&doc->root});
+    return TomlTable(doc, node, "");
+}
+
+TomlTable TomlTable::parseString(const std::string& text, const std::string& name) {
+    auto doc = std::make_shared<Document>();
+    doc->fileName = name;
+    std::istringstream in(text);
+    try {
+        doc->root = toml::parse(in, name);
+    } catch (const toml::syntax_error& e) {
+        throw InputError(name + ": TOML syntax error:\n" + e.what());
+    }
+    auto node = std::make_shared<Node>(Node{&doc->root});
+    return TomlTable(doc, node, "");
+}
+
+const std::string& TomlTable::fileName() const { return doc_->fileName; }
+
+std::string TomlTable::dotted(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+}
+
+const void* TomlTable::lookup(const std::string& key) const {
+    const auto& table = node_->value->as_table();
+    auto it = table.find(key);
+    if (it == table.end()) return nullptr;
+    read_->insert(key);
+    return &it->second;
+}
+
+InputLocation TomlTable::locationOf(const std::string& key) const {
+    InputLocation where{doc_->fileName, 0, dotted(key)};
+    const auto& table = node_->value->as_table();
+    auto it = table.find(key);
+    if (it != table.end()) {
+        where.line = static_cast<int>(it->second.location().line());
+    } else {
+        where.line = static_cast<int>(node_->value->location().line());
+    }
+    return where;
+}
+
+void TomlTable::fail(const std::string& key, const std::string& value,
+                     const std::string& expected) const {
+    throw InputError(locationOf(key), value, expected);
+}
+
+const void* TomlTable::require(const std::string& key) const {
+    const void* v = lookup(key);
+    if (!v) fail(key, "(missing)", "this key to be present");
+    return v;
+}
+
+bool TomlTable::has(const std::string& key) const {
+    return node_->value->as_table().count(key) != 0;
+}
+
+namespace {
+const toml::value& as(const void* p) { return *static_cast<const toml::value*>(p); }
+std::string show(const toml::value& v) {
+    std::ostringstream out;
+    out << v;
+    std::string s = out.str();
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+}
+} // namespace
+
+double TomlTable::number(const std::string& key, const Range& range) {
+    const toml::value& v = as(require(key));
+    double x = 0;
+    if (v.is_floating()) x = v.as_floating();
+    else if (v.is_integer()) x = static_cast<double>(v.as_integer());
+    else fail(key, show(v), "a number");
+    if (!range.contains(x)) fail(key, show(v), range.describe());
+    return x;
+}
+
+double TomlTable::number(const std::string& key, double fallback, const Range& range) {
+    if (!has(key)) return fallback;
+    return number(key, range);
+}
+
+long TomlTable::integer(const std::string& key, long lo, long hi) {
+    const toml::value& v = as(require(key));
+    if (!v.is_integer()) fail(key, show(v), "an integer");
+    long x = static_cast<long>(v.as_integer());
+    if (x < lo || x > hi) {
+        fail(key, show(v), "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return x;
+}
+
+long TomlTable::integer(const std::string& key, long fallback, long lo, long hi) {
+    if (!has(key)) return fallback;
+    return integer(key, lo, hi);
+}
+
+bool TomlTable::boolean(const std::string& key) {
+    const toml::value& v = as(require(key));
+    if (!v.is_boolean()) fail(key, show(v), "true or false");
+    return v.as_boolean();
+}
+
+bool TomlTable::boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    return boolean(key);
+}
+
+std::string TomlTable::string(const std::string& key) {
+    const toml::value& v = as(require(key));
+    if (!v.is_string()) fail(key, show(v), "a string");
+    return v.as_string().str;
+}
+
+std::string TomlTable::string(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    return string(key);
+}
+
+std::string TomlTable::choice(const std::string& key, const std::vector<std::string>& allowed) {
+    std::string s = string(key);
+    for (const auto& a : allowed)
+        if (a == s) return s;
+    std::string list;
+    for (size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + ("\"" + allowed[i] + "\"");
+    fail(key, "\"" + s + "\"", "one of " + list);
+}
+
+std::string TomlTable::choice(const std::string& key, const std::string& fallback,
+                              const std::vector<std::string>& allowed) {
+    if (!has(key)) return fallback;
+    return choice(key, allowed);
+}
+
+std::vector<double> TomlTable::numbers(const std::string& key, const Range& range) {
+    const toml::value& v = as(require(key));
+    if (!v.is_array()) fail(key, show(v), "an array of numbers");
+    std::vector<double> out;
+    for (const auto& e : v.as_array()) {
+        double x = 0;
+        if (e.is_floating()) x = e.as_floating();
+        else if (e.is_integer()) x = static_cast<double>(e.as_integer());
+        else fail(key, show(e), "an array of numbers");
+        if (!range.contains(x)) fail(key, show(e), "every element " + range.describe());
+        out.push_back(x);
+    }
+    return out;
+}
+
+std::vector<std::string> TomlTable::strings(const std::string& key) {
+    const toml::value& v = as(require(key));
+    if (!v.is_array()) fail(key, show(v), "an array of strings");
+    std::vector<std::string> out;
+    for (const auto& e : v.as_array()) {
+        if (!e.is_string()) fail(key, show(e), "an array of strings");
+        out.push_back(e.as_string().str);
+    }
+    return out;
+}
+
+TomlTable TomlTable::table(const std::string& key) {
+    const toml::value& v = as(require(key));
+    if (!v.is_table()) fail(key, show(v), "a table [" + dotted(key) + "]");
+    return TomlTable(doc_, std::make_shared<Node>(Node{&v}), dotted(key));
+}
+
+std::optional<TomlTable> TomlTable::optionalTable(const std::string& key) {
+    if (!has(key)) return std::nullopt;
+    return table(key);
+}
+
+std::vector<TomlTable> TomlTable::tables(const std::string& key) {
+    const toml::value& v = as(require(key));
+    if (!v.is_array()) fail(key, show(v), "an array of tables [[" + dotted(key) + "]]");
+    std::vector<TomlTable> out;
+    size_t i = 0;
+    for (const auto& e : v.as_array()) {
+        if (!e.is_table()) fail(key, show(e), "an array of tables [[" + dotted(key) + "]]");
+        out.push_back(TomlTable(doc_, std::make_shared<Node>(Node{&e}),
+                                dotted(key) + "[" + std::to_string(i++) + "]"));
+    }
+    return out;
+}
+
+void TomlTable::finish() const {
+    for (const auto& kv : node_->value->as_table()) {
+        if (!read_->count(kv.first)) {
+            throw InputError(locationOf(kv.first), "(unknown key)",
+                             "no key '" + kv.first + "' here; check its spelling");
+        }
+    }
+}
+
+} // namespace trackbed

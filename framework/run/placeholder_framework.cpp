@@ -1,0 +1,1 @@
+namespace trackbed { int framework_placeholder = 0; }

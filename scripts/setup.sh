@@ -1,0 +1,31 @@
+#!/bin/sh
+# Installs every Debian package trackbed needs. Idempotent: does nothing when all are present.
+# Run as root (or with sudo). Usage: scripts/setup.sh
+set -eu
+
+PACKAGES="build-essential cmake ccache pkg-config git
+libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
+libeigen3-dev libsuitesparse-dev libspectra-dev libopenblas0-pthread libopenblas-pthread-dev
+libcli11-dev libtoml11-dev nlohmann-json3-dev
+libgtest-dev libgmock-dev libbenchmark-dev
+gnuplot-nox calculix-ccx"
+
+missing=""
+for p in $PACKAGES; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing="$missing $p"
+    fi
+done
+
+if [ -z "$missing" ]; then
+    echo "setup: all packages present"
+    exit 0
+fi
+
+echo "setup: installing$missing"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing

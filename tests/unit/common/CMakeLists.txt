@@ -1,0 +1,1 @@
+trackbed_add_gtest(test_common_toml_input LABEL unit SOURCES test_toml_input.cpp LIBRARIES trackbed_common)

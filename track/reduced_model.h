@@ -1,0 +1,68 @@
+// ReducedModel: the track–subgrade model the coupled run embeds. Built from a FullModel
+// (track/model_reduction.*), cached on disk (track/reduced_model_cache.*); during a run it
+// is used read-only and never touches full-order data.
+//
+// Frame and units as FullModel (track frame, x along track, y left, z up; SI).
+//
+// Equations. Reduced coordinates q (size n) from a mass-normalised basis Φ (u ≈ Φ q),
+// diagonalised by Rayleigh–Ritz, so that for every coordinate i
+//     q_i'' + Σ_j D_ij q_j' + ω_i² q_i = g_i ,   g = Φᵀ F,
+// with D = diag(α + β ω_i²) + Φᵀ C_extra Φ (dense when there are dampers that are not
+// Rayleigh). Coordinates are sorted by ω. The first dynamicCount() are integrated in time;
+// the rest are quasi-static: q_i = g_i / ω_i² (their inertia and damping are dropped; this
+// keeps the static response exact while the time step is set by the dynamic band only).
+//
+// Rail kinematics. The vertical displacement of rail r at x is w(x) = row(r, x) · q, with
+// row from cubic Hermite interpolation of the rail nodes' (uz, θy) rows (dw/dx = −θy).
+// A vertical point force Fz at (r, x) adds Fz · row(r, x)ᵀ to g (the same row: consistent).
+#pragma once
+
+#include "track/full_model.h"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace trackbed::track {
+
+struct ReducedModel {
+    // --- coordinates -----------------------------------------------------------------
+    Eigen::VectorXd omegaSquared;     ///< ω_i² (rad²/s²), increasing
+    int dynamicCount = 0;             ///< coordinates [0, dynamicCount) are dynamic
+    /// Damping of the dynamic coordinates, dynamicCount × dynamicCount (1/s).
+    Eigen::MatrixXd damping;
+    bool dampingIsDiagonal = true;
+
+    // --- rails -----------------------------------------------------------------------
+    struct Rail {
+        double y = 0.0;
+        double zTop = 0.0;
+        std::vector<double> x;     ///< node positions, strictly increasing
+        Eigen::MatrixXd uzRows;    ///< nodes × n: uz of each rail node = row · q
+        Eigen::MatrixXd thetaYRows;///< nodes × n: θy of each rail node = row · q
+    };
+    std::array<Rail, 2> rails;     ///< [0] left (+y), [1] right (−y)
+
+    // --- probes ----------------------------------------------------------------------
+    std::vector<ProbePoint> probes;
+    Eigen::MatrixXd probeStressZZRows;    ///< probes × n (Pa per unit q), tension positive
+    Eigen::MatrixXd probeDisplacementZRows; ///< probes × n (m per unit q)
+
+    std::string hash;              ///< cache key of the FullModel definition + reduction settings
+    std::string method;            ///< e.g. "load-dependent Ritz, 1068 static + 2x200 Krylov"
+
+    int size() const { return static_cast<int>(omegaSquared.size()); }
+    double railStart(int r) const { return rails[r].x.front(); }
+    double railEnd(int r) const { return rails[r].x.back(); }
+
+    /// Writes row(r, x) (length size()) into `row`: w(x) = row · q. x must lie in
+    /// [railStart(r), railEnd(r)].
+    void railVerticalRow(int rail, double x, double* row) const;
+    /// Hermite shape-function weights: w(x) = a0 w_k + a1 θy_k + a2 w_{k+1} + a3 θy_{k+1};
+    /// returns k. Lets callers combine precomputed node rows without a full row.
+    int railHermite(int rail, double x, double weights[4]) const;
+};
+
+} // namespace trackbed::track

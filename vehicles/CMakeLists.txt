@@ -1,0 +1,10 @@
+# trackbed_vehicles: see the header comment of each file in this folder.
+file(GLOB vehicles_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(trackbed_vehicles STATIC ${vehicles_SOURCES})
+target_include_directories(trackbed_vehicles PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/trackbed>)
+target_link_libraries(trackbed_vehicles PUBLIC trackbed_common Eigen3::Eigen)
+target_compile_options(trackbed_vehicles PRIVATE -Wall -Wextra)
+target_link_libraries(trackbed_vehicles PUBLIC SimTKsimbody SimTKmath SimTKcommon
+  urdfdom::urdfdom_model trackbed::tinyxml)
