@@ -1,0 +1,2 @@
+trackbed_add_gtest(test_reduction_sparse_cholesky LABEL unit SOURCES test_sparse_cholesky.cpp
+  LIBRARIES trackbed_track)
