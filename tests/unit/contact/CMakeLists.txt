@@ -1,0 +1,2 @@
+trackbed_add_gtest(test_contact_hertz LABEL unit SOURCES test_hertz_contact.cpp test_hertz_ellipse.cpp
+  LIBRARIES trackbed_contact)
