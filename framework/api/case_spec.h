@@ -1,0 +1,50 @@
+// CaseSpec: one run of the coupled model — what a scenario returns, what the run loop builds.
+// Units: km/h and t only here at the edge (as the study reports them); converted once by the
+// run loop. Positions in the track frame (x along the track, y left, z up), metres.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trackbed {
+
+/// A point below the track where stress and acceleration are recorded.
+struct ProbeSpec {
+    double depth = 0.0;   ///< m below the top of the bedding surface layer
+    double lateral = 0.0; ///< y (m): 0 = track centreline, +0.75 ≈ under the left rail
+    double x = -1.0;      ///< along the track (m); negative = the model's mid-length
+    std::string label;
+};
+
+/// The track irregularity a case runs on (converted to contact::IrregularitySpec).
+struct IrregularitySettings {
+    bool enabled = false;
+    int fraClass = 6;
+    double satoA = 4.15e-8;        ///< m²·rad/m (Sato spectrum coefficient)
+    double lambdaMin = 0.1;        ///< m
+    double lambdaMax = 50.0;       ///< m
+    double lambdaSwitch = 1.0;     ///< m: FRA above, Sato below
+    std::uint64_t seed = 1;
+};
+
+struct CaseSpec {
+    std::string id;               ///< unique, file-name safe: the case folder's name
+    std::string vehicleFile;      ///< URDF with rail tags
+    int cars = 8;
+    double couplerGap = 0.0;      ///< m between car ends (0: car length includes couplers)
+    double speedKmh = 0.0;
+    double axleLoadT = 0.0;       ///< for reports (the vehicle file defines the real load)
+    std::string trackFile;        ///< track description (TOML)
+    IrregularitySettings irregularity;
+    std::vector<ProbeSpec> probes;
+    double outputRateHz = 1000.0;
+    double timeStep = 0.0;        ///< 0: the run loop's default
+    /// true: move the static loads along the track instead of integrating in time
+    /// (used for the 5 km/h reference when it is shown equivalent).
+    bool quasiStatic = false;
+    /// Free-form labels for tables (e.g. "speed_kmh"="100"); written into the summary.
+    std::vector<std::pair<std::string, std::string>> tags;
+};
+
+} // namespace trackbed

@@ -1,0 +1,49 @@
+// Scenario parameters: what a scenario declares (name, type, default, range, help) and the
+// checked values a run gets from the command line (--set key=value) and parameter files.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace trackbed {
+
+struct ParameterSpec {
+    enum class Type { Number, NumberList, Integer, String, Boolean };
+    std::string name;
+    Type type = Type::Number;
+    std::string defaultValue; ///< as text, in the same syntax as --set
+    double min = -1e308;      ///< for numbers and every element of a list
+    double max = 1e308;
+    std::vector<std::string> choices; ///< for strings: allowed values (empty = any)
+    std::string help;
+};
+
+/// Parameter values after checking against their specs. Getters return the default when the
+/// user did not set a value.
+class ParameterSet {
+public:
+    ParameterSet() = default;
+    explicit ParameterSet(std::vector<ParameterSpec> specs);
+
+    /// Sets `name` from text; `source` names where it came from ("command line",
+    /// "params.toml:12"). Throws InputError for an unknown name or a bad value.
+    void set(const std::string& name, const std::string& text, const std::string& source);
+
+    double number(const std::string& name) const;
+    long integer(const std::string& name) const;
+    std::vector<double> numbers(const std::string& name) const;
+    const std::string& string(const std::string& name) const;
+    bool boolean(const std::string& name) const;
+
+    const std::vector<ParameterSpec>& specs() const { return specs_; }
+    /// Every parameter's value as text (for summaries).
+    std::map<std::string, std::string> values() const;
+
+private:
+    const ParameterSpec& spec(const std::string& name) const;
+    std::vector<ParameterSpec> specs_;
+    std::map<std::string, std::string> values_;
+};
+
+} // namespace trackbed

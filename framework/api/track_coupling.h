@@ -1,0 +1,60 @@
+// TrackCoupling: the interface of a force plugin that couples a train to a track model
+// (the first is plugins/track_subgrade). One object per case, owned by the run loop.
+// Frames: track frame (x along the track in the running direction, y left, z up); SI units.
+#pragma once
+
+#include "framework/api/case_spec.h"
+
+#include <string>
+#include <vector>
+
+namespace SimTK {
+class MultibodySystem;
+class GeneralForceSubsystem;
+class State;
+} // namespace SimTK
+
+namespace trackbed {
+namespace vehicles {
+struct TrainModel;
+}
+
+/// What the coupling needs to know about the case beyond the Simbody system.
+struct CouplingSetup {
+    std::string trackFile;
+    std::string cacheDir;               ///< where reduced models are cached
+    IrregularitySettings irregularity;
+    std::vector<ProbeSpec> probes;
+    double speed = 0.0;                 ///< m/s
+};
+
+/// One output sample: probe values and wheel–rail forces at a time.
+struct CouplingSample {
+    double time = 0.0;
+    std::vector<double> probeSigmaZZ;   ///< Pa, compression positive
+    std::vector<double> probeAz;        ///< m/s², up positive
+    std::vector<double> probeUz;        ///< m, up positive
+    std::vector<double> wheelLoads;     ///< N, per wheel: wheelset-major, left then right
+};
+
+class TrackCoupling {
+public:
+    virtual ~TrackCoupling() = default;
+    /// Adds the track model, contact and their forces to the system (before realizeTopology).
+    virtual void build(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
+                       const vehicles::TrainModel& train, const CouplingSetup& setup) = 0;
+    /// Sets the track states and shifts the vehicle to static equilibrium (after realizeTopology).
+    virtual void initialize(SimTK::State& state) const = 0;
+    /// Reads probes and forces (realizes the state to Acceleration as needed).
+    virtual void sample(const SimTK::State& state, CouplingSample& out) const = 0;
+    /// Throws NumericalError if the state shows trouble (NaN, lost contact too long, derailment).
+    virtual void check(const SimTK::State& state) const = 0;
+    /// Probe descriptions after placement (x resolved), and a hash of the track model used.
+    virtual std::vector<ProbeSpec> probes() const = 0;
+    virtual std::string trackModelHash() const = 0;
+    /// Track x range where the FE model lies (the train must cross it).
+    virtual double trackStart() const = 0;
+    virtual double trackEnd() const = 0;
+};
+
+} // namespace trackbed

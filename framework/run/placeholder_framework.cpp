@@ -1,1 +1,0 @@
-namespace trackbed { int framework_placeholder = 0; }
