@@ -1,21 +1,91 @@
-# trackbed_add_plugin(NAME SOURCES src... [LIBRARIES lib...])
-# Builds a trackbed plugin: a MODULE library with hidden visibility and the one exported,
-# versioned entry point (see framework/plugin/plugin_api.h). Output goes to the build tree's
-# plugin directory, so `trackbed` finds it without installing.
-function(trackbed_add_plugin NAME)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
-  add_library(${NAME} MODULE ${ARG_SOURCES})
-  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES})
-  if(TARGET trackbed_framework)
-    target_link_libraries(${NAME} PRIVATE trackbed_framework)
-  elseif(TARGET trackbed::framework)
-    target_link_libraries(${NAME} PRIVATE trackbed::framework)
+# trackbed_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir] [NO_INSTALL])
+#
+# Builds a trackbed plugin: a MODULE library named libtrackbed_<NAME>.so, compiled with hidden
+# visibility so that only the entry point defined by TRACKBED_REGISTER_PLUGIN is exported
+# (framework/plugin/plugin_api.h), linked against trackbed's framework library, and with
+# TRACKBED_SIMBODY_VERSION set from the Simbody that CMake found (part of the build tag the host
+# checks before it uses the plugin).
+#
+# In the trackbed source tree: the library goes to the build tree's plugin directory
+# (TRACKBED_BUILD_PLUGIN_DIR), where the `trackbed` of that build tree finds it, and is
+# installed to <prefix>/<libdir>/trackbed/plugins.
+# Out of tree (after find_package(trackbed)): the library goes to <build>/plugins (or
+# TRACKBED_PLUGIN_OUTPUT_DIR if set) and is installed to <prefix>/<libdir>/trackbed/plugins of
+# the plugin project's own prefix; point TRACKBED_PLUGIN_PATH at either directory.
+# OUTPUT_DIRECTORY overrides the output directory; NO_INSTALL adds no install rule (tests).
+include_guard(GLOBAL)
+include(GNUInstallDirs)
+
+# NDEBUG is part of the build tag: warn at configure time when a plugin's build type would
+# give a different NDEBUG than the trackbed it is built against.
+function(_trackbed_build_type_has_ndebug out build_type)
+  string(TOUPPER "${build_type}" upper)
+  if(upper MATCHES "^(RELEASE|RELWITHDEBINFO|MINSIZEREL)$")
+    set(${out} ON PARENT_SCOPE)
+  else()
+    set(${out} OFF PARENT_SCOPE)
   endif()
+endfunction()
+
+function(trackbed_add_plugin NAME)
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "trackbed_add_plugin(${NAME}): no SOURCES given")
+  endif()
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "trackbed_add_plugin(${NAME}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT DEFINED Simbody_VERSION_MAJOR OR NOT DEFINED Simbody_VERSION_MINOR)
+    message(FATAL_ERROR "trackbed_add_plugin(${NAME}): Simbody's version is unknown; "
+                        "call find_package(trackbed) (or, in tree, find Simbody) first")
+  endif()
+
+  add_library(${NAME} MODULE ${ARG_SOURCES})
+  if(TARGET trackbed_framework)
+    set(framework trackbed_framework)
+    set(in_tree ON)
+  elseif(TARGET trackbed::framework)
+    set(framework trackbed::framework)
+    set(in_tree OFF)
+  else()
+    message(FATAL_ERROR "trackbed_add_plugin(${NAME}): no trackbed framework target; "
+                        "call find_package(trackbed) first")
+  endif()
+  target_link_libraries(${NAME} PRIVATE ${framework} ${ARG_LIBRARIES})
+  target_compile_definitions(${NAME} PRIVATE
+    TRACKBED_SIMBODY_VERSION="${Simbody_VERSION_MAJOR}.${Simbody_VERSION_MINOR}")
   set_target_properties(${NAME} PROPERTIES
     PREFIX "libtrackbed_"
+    SUFFIX ".so"
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  if(DEFINED TRACKBED_BUILD_PLUGIN_DIR)
-    set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${TRACKBED_BUILD_PLUGIN_DIR}")
+  # An undefined symbol is an error at link time, not a dlopen failure at run time.
+  target_link_options(${NAME} PRIVATE "LINKER:--no-undefined")
+
+  if(ARG_OUTPUT_DIRECTORY)
+    set(output "${ARG_OUTPUT_DIRECTORY}")
+  elseif(in_tree)
+    set(output "${TRACKBED_BUILD_PLUGIN_DIR}")
+  elseif(DEFINED TRACKBED_PLUGIN_OUTPUT_DIR)
+    set(output "${TRACKBED_PLUGIN_OUTPUT_DIR}")
+  else()
+    set(output "${CMAKE_BINARY_DIR}/plugins")
+  endif()
+  set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${output}")
+
+  if(NOT in_tree AND DEFINED TRACKBED_NDEBUG AND NOT CMAKE_CONFIGURATION_TYPES)
+    _trackbed_build_type_has_ndebug(plugin_ndebug "${CMAKE_BUILD_TYPE}")
+    if(NOT plugin_ndebug STREQUAL TRACKBED_NDEBUG)
+      message(WARNING "trackbed_add_plugin(${NAME}): build type '${CMAKE_BUILD_TYPE}' gives "
+                      "NDEBUG=${plugin_ndebug}, but trackbed was built with "
+                      "NDEBUG=${TRACKBED_NDEBUG} (${TRACKBED_BUILD_TYPE}); trackbed will refuse "
+                      "the plugin. Configure with -DCMAKE_BUILD_TYPE=${TRACKBED_BUILD_TYPE}.")
+    endif()
+  endif()
+
+  if(NOT ARG_NO_INSTALL)
+    # Installed plugins find libtrackbed_framework.so two levels up (<libdir>/trackbed/plugins).
+    set_target_properties(${NAME} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    install(TARGETS ${NAME} LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/trackbed/plugins")
   endif()
 endfunction()
