@@ -1,2 +1,0 @@
-// placeholder so the library has a source until its first file lands
-namespace trackbed { int vehicles_placeholder = 0; }

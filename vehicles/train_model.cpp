@@ -1,0 +1,132 @@
+#include "vehicles/train_model.h"
+
+#include "common/input_error.h"
+#include "vehicles/suspension_force.h"
+#include "vehicles/wheel_standin.h"
+
+#include <cassert>
+
+namespace trackbed::vehicles {
+namespace {
+
+SimTK::Vec3 toVec3(const std::array<double, 3>& a) { return SimTK::Vec3(a[0], a[1], a[2]); }
+
+SimTK::Body::Rigid rigidBody(const RigidBodyDescription& b) {
+    const SimTK::Vec3 com = toVec3(b.centreOfMass);
+    // URDF gives the inertia about the centre of mass; Simbody wants it about the body origin.
+    const SimTK::Inertia central(SimTK::Vec3(b.inertia[0], b.inertia[1], b.inertia[2]),
+                                 SimTK::Vec3(b.inertia[3], b.inertia[4], b.inertia[5]));
+    return SimTK::Body::Rigid(SimTK::MassProperties(b.mass, com, central.shiftFromMassCenter(com, b.mass)));
+}
+
+// Universal mobilizer frame: its first axis (x) along track z (yaw), second (y) along track x
+// (roll about the yawed longitudinal axis).
+SimTK::Rotation yawRollFrame() {
+    SimTK::Rotation r;
+    r.setRotationFromTwoAxes(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis, SimTK::UnitVec3(1, 0, 0), SimTK::YAxis);
+    return r;
+}
+
+} // namespace
+
+int TrainModel::countFreeDof(const SimTK::State& state) const { return state.getNU() - reference.getNumU(state); }
+
+std::vector<double> calcStaticWheelLoads(const Consist& consist, double gravity) {
+    std::vector<double> loads;
+    for (const auto& car : consist.cars) {
+        const StaticLoads s = calcStaticLoads(*car.vehicle, gravity);
+        for (const auto& w : s.wheelLoad) {
+            loads.push_back(w[0]);
+            loads.push_back(w[1]);
+        }
+    }
+    return loads;
+}
+
+TrainModel buildTrain(SimTK::MultibodySystem& system, SimTK::SimbodyMatterSubsystem& matter,
+                      SimTK::GeneralForceSubsystem& forces, const Consist& consist, const TrainOptions& options) {
+    (void)system;
+    if (consist.cars.empty())
+        throw InputError(InputLocation{"consist", 0, "cars"}, "0", "at least one car");
+    if (!(options.speed >= 0))
+        throw InputError(InputLocation{"train options", 0, "speed"}, formatValue(options.speed), "a speed >= 0 m/s");
+    TrainModel train;
+    train.speed = options.speed;
+    train.frontAxleX0 = options.frontAxleX0;
+    train.gravity = options.gravity;
+
+    SimTK::MobilizedBody::Slider reference(matter.Ground(), SimTK::Transform(), SimTK::Body::Massless(),
+                                           SimTK::Transform());
+    reference.setDefaultQ(options.frontAxleX0);
+    SimTK::Motion::Steady(reference, options.speed);
+    train.reference = reference;
+
+    const SimTK::Rotation R_yawRoll = yawRollFrame();
+    const std::vector<double> centres = consist.carCentreOffsets();
+    const double leadOffset = consist.cars.front().vehicle->bodies[3].designPosition[0];
+    std::vector<SuspensionElement> elements;
+    for (size_t c = 0; c < consist.cars.size(); ++c) {
+        const VehicleDescription& v = *consist.cars[c].vehicle;
+        CarInTrain car;
+        car.vehicle = consist.cars[c].vehicle;
+        // The reference origin is the leading wheelset of the first car.
+        car.centreX = centres[c] - leadOffset;
+        car.staticLoads = calcStaticLoads(v, options.gravity);
+        std::vector<SimTK::MobilizedBody> mobods;
+        for (size_t b = 0; b < v.bodies.size(); ++b) {
+            const RigidBodyDescription& body = v.bodies[b];
+            const SimTK::Vec3 at = toVec3(body.designPosition) + SimTK::Vec3(car.centreX, 0, 0);
+            if (body.role != BodyRole::Wheelset) {
+                mobods.push_back(SimTK::MobilizedBody::Free(reference, SimTK::Transform(at), rigidBody(body),
+                                                            SimTK::Transform()));
+                continue;
+            }
+            SimTK::MobilizedBody::Translation carrier(reference, SimTK::Transform(at), SimTK::Body::Massless(),
+                                                      SimTK::Transform());
+            SimTK::MobilizedBody::Universal wheelset(carrier, SimTK::Transform(R_yawRoll), rigidBody(body),
+                                                     SimTK::Transform(R_yawRoll));
+            mobods.push_back(wheelset);
+            const int i = static_cast<int>(b) - 3;
+            const WheelsetDescription& wd = v.wheelsets[i];
+            WheelsetInTrain w;
+            w.body = wheelset;
+            w.car = static_cast<int>(c);
+            w.indexInCar = i;
+            w.nominalX = at[0];
+            w.wheelRadius = wd.radius;
+            w.contactHalfSpacing = wd.contactHalfSpacing;
+            w.leftContactStation = SimTK::Vec3(0, wd.contactHalfSpacing, -wd.radius);
+            w.rightContactStation = SimTK::Vec3(0, -wd.contactHalfSpacing, -wd.radius);
+            w.staticLoadLeft = car.staticLoads.wheelLoad[i][0];
+            w.staticLoadRight = car.staticLoads.wheelLoad[i][1];
+            w.profile = wd.profile;
+            train.wheelsets.push_back(w);
+        }
+        assert(mobods.size() == 7);
+        car.carBody = mobods[0];
+        car.bogies = {mobods[1], mobods[2]};
+        for (size_t e = 0; e < v.suspensions.size(); ++e) {
+            const SuspensionDescription& s = v.suspensions[e];
+            const SimTK::Vec3 at = toVec3(s.at);
+            SuspensionElement el;
+            el.parent = mobods[s.parent];
+            el.child = mobods[s.child];
+            // Body frames are parallel to the car frame in the design configuration.
+            el.stationInParent = at - toVec3(v.bodies[s.parent].designPosition);
+            el.stationInChild = at - toVec3(v.bodies[s.child].designPosition);
+            el.stiffness = toVec3(s.stiffness);
+            el.damping = toVec3(s.damping);
+            el.preloadOnChild = SimTK::Vec3(0, 0, -car.staticLoads.suspensionPreload[e]);
+            elements.push_back(el);
+        }
+        train.cars.push_back(std::move(car));
+    }
+    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, options.gravity);
+    SimTK::Force::Custom suspension(forces, new SuspensionForce(std::move(elements)));
+    train.suspensionForce = suspension.getForceIndex();
+    if (options.standInSupport)
+        train.standInForce = addWheelStandIn(forces, train, options.standInStiffness, options.standInDamping);
+    return train;
+}
+
+} // namespace trackbed::vehicles

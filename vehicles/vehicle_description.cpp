@@ -1,0 +1,256 @@
+#include "vehicles/vehicle_description.h"
+
+#include "common/input_error.h"
+#include "vehicles/urdf_rail_tags.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace trackbed::vehicles {
+namespace {
+
+struct Context {
+    std::string file;
+    const detail::RailTags* tags;
+    int linkLine(const std::string& name) const {
+        auto it = tags->linkLine.find(name);
+        return it == tags->linkLine.end() ? 0 : it->second;
+    }
+    int jointLine(const std::string& name) const {
+        auto it = tags->jointLine.find(name);
+        return it == tags->jointLine.end() ? 0 : it->second;
+    }
+    [[noreturn]] void failLink(const std::string& link, const std::string& key,
+                               const std::string& value, const std::string& expected) const {
+        throw InputError(InputLocation{file, linkLine(link),
+                                       "<link name=\"" + link + "\">" + (key.empty() ? "" : " " + key)},
+                         value, expected);
+    }
+    [[noreturn]] void failJoint(const std::string& joint, const std::string& key,
+                                const std::string& value, const std::string& expected) const {
+        throw InputError(InputLocation{file, jointLine(joint),
+                                       "<joint name=\"" + joint + "\"> " + key},
+                         value, expected);
+    }
+    [[noreturn]] void failTag(const std::string& tag, int line, const std::string& key,
+                              const std::string& value, const std::string& expected) const {
+        throw InputError(InputLocation{file, line, "<" + tag + ">" + (key.empty() ? "" : " " + key)},
+                         value, expected);
+    }
+};
+
+bool isIdentity(const urdf::Rotation& r) {
+    double x, y, z, w;
+    r.getQuaternion(x, y, z, w);
+    return std::abs(x) < 1e-12 && std::abs(y) < 1e-12 && std::abs(z) < 1e-12;
+}
+
+// A rigid body's central inertia must be positive definite and satisfy the triangle
+// inequalities of its principal moments (any real mass distribution does).
+void checkInertia(const Context& ctx, const std::string& link, const urdf::Inertial& in) {
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    std::ostringstream value;
+    value << "[ixx iyy izz ixy ixz iyz] = [" << in.ixx << ' ' << in.iyy << ' ' << in.izz << ' '
+          << in.ixy << ' ' << in.ixz << ' ' << in.iyz << "]";
+    Eigen::LLT<Eigen::Matrix3d> llt(I);
+    if (llt.info() != Eigen::Success)
+        ctx.failLink(link, "<inertia>", value.str(), "a positive definite inertia matrix");
+    Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    const double slack = 1e-9 * p.sum();
+    if (p[0] + p[1] < p[2] - slack || p[0] + p[2] < p[1] - slack || p[1] + p[2] < p[0] - slack)
+        ctx.failLink(link, "<inertia>", value.str(),
+                     "principal moments that satisfy the triangle inequality (a physical body)");
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(InputLocation{path, 0, ""}, "cannot be opened", "a readable vehicle URDF file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+double VehicleDescription::totalMass() const {
+    double m = 0;
+    for (const auto& b : bodies) m += b.mass;
+    return m;
+}
+
+const char* toString(VehicleType type) { return type == VehicleType::Motor ? "motor" : "trailer"; }
+
+VehicleDescription loadVehicle(const std::string& path) { return parseVehicle(readText(path), path); }
+
+VehicleDescription parseVehicle(const std::string& urdfText, const std::string& file) {
+    const detail::RailTags tags = detail::readRailTags(urdfText, file);
+    Context ctx{file, &tags};
+
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdfText);
+    if (!model)
+        throw InputError(InputLocation{file, 0, "URDF"}, "rejected by urdfdom (its message is above)",
+                         "a valid URDF robot");
+    const urdf::LinkConstSharedPtr root = model->getRoot();
+    if (root->inertial && root->inertial->mass != 0.0)
+        ctx.failLink(root->name, "<inertial>", "present",
+                     "none: the root link is the car frame, which moves with the train and carries no mass");
+
+    // Standard part: every body link, its mass, inertia and design position.
+    std::map<std::string, RigidBodyDescription> links;
+    for (const auto& [name, link] : model->links_) {
+        if (name == root->name) continue;
+        if (!link->inertial) ctx.failLink(name, "<inertial>", "(missing)", "an <inertial> block with <mass> and <inertia>");
+        const urdf::Inertial& in = *link->inertial;
+        if (!(in.mass > 0.0)) ctx.failLink(name, "<mass> value", formatValue(in.mass), "a positive mass (kg)");
+        if (!isIdentity(in.origin.rotation))
+            ctx.failLink(name, "<inertial><origin> rpy", "non-zero", "rpy=\"0 0 0\" (inertia given in link axes)");
+        checkInertia(ctx, name, in);
+        const urdf::JointConstSharedPtr joint = link->parent_joint;
+        if (!joint) ctx.failLink(name, "", "not connected", "a joint from the root link");
+        if (joint->parent_link_name != root->name)
+            ctx.failJoint(joint->name, "<parent> link", joint->parent_link_name,
+                          "the root link \"" + root->name + "\": every body is placed in the car frame");
+        if (!isIdentity(joint->parent_to_joint_origin_transform.rotation))
+            ctx.failJoint(joint->name, "<origin> rpy", "non-zero", "rpy=\"0 0 0\" (bodies are designed upright)");
+        RigidBodyDescription b;
+        b.link = name;
+        b.mass = in.mass;
+        const auto& p = joint->parent_to_joint_origin_transform.position;
+        b.designPosition = {p.x, p.y, p.z};
+        b.centreOfMass = {in.origin.position.x, in.origin.position.y, in.origin.position.z};
+        b.inertia = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
+        links[name] = b;
+    }
+
+    VehicleDescription d;
+    d.file = file;
+    d.name = model->getName();
+    d.type = tags.vehicle.type == "motor" ? VehicleType::Motor : VehicleType::Trailer;
+    d.axleLoadTonnes = tags.vehicle.axleLoadTonnes;
+    d.length = tags.vehicle.length;
+    d.fixedAxleSpacing = tags.vehicle.fixedAxleSpacing;
+    d.bogieCentreDistance = tags.vehicle.bogieCentreDistance;
+
+    // Roles from the rail tags: the secondary stage hangs bogies under the car body, the primary
+    // stage hangs wheelsets under the bogies.
+    auto requireLink = [&](const std::string& tag, int line, const std::string& key, const std::string& link) {
+        if (!links.count(link))
+            ctx.failTag(tag, line, key, "\"" + link + "\"", "the name of a body link with an <inertial> block");
+    };
+    std::string carBody;
+    std::vector<std::string> bogies;
+    for (const auto& s : tags.suspensions) {
+        requireLink("rail:suspension", s.line, "parent", s.parent);
+        requireLink("rail:suspension", s.line, "child", s.child);
+        if (s.stage != "secondary") continue;
+        if (carBody.empty()) carBody = s.parent;
+        if (s.parent != carBody)
+            ctx.failTag("rail:suspension", s.line, "parent", s.parent,
+                        "the car body \"" + carBody + "\" (all secondary elements hang from one car body)");
+        if (std::find(bogies.begin(), bogies.end(), s.child) == bogies.end()) bogies.push_back(s.child);
+    }
+    if (carBody.empty())
+        ctx.failTag("robot", 0, "", "no <rail:suspension stage=\"secondary\">", "secondary suspension elements between the car body and two bogies");
+    if (bogies.size() != 2)
+        ctx.failTag("rail:suspension stage=\"secondary\"", 0, "child", std::to_string(bogies.size()) + " distinct bogies", "exactly 2");
+    std::vector<detail::WheelsetTag> wheelTags = tags.wheelsets;
+    for (const auto& w : wheelTags) {
+        requireLink("rail:wheelset", w.line, "link", w.link);
+        if (w.link == carBody || w.link == bogies[0] || w.link == bogies[1])
+            ctx.failTag("rail:wheelset", w.line, "link", w.link, "a wheelset link, not the car body or a bogie");
+        if (std::count_if(wheelTags.begin(), wheelTags.end(), [&](auto& o) { return o.link == w.link; }) > 1)
+            ctx.failTag("rail:wheelset", w.line, "link", w.link, "one <rail:wheelset> per wheelset");
+    }
+    if (wheelTags.size() != 4)
+        ctx.failTag("robot", 0, "", std::to_string(wheelTags.size()) + " <rail:wheelset> elements", "exactly 4 (two per bogie)");
+    for (const auto& [name, b] : links) {
+        bool known = name == carBody || name == bogies[0] || name == bogies[1] ||
+                     std::any_of(wheelTags.begin(), wheelTags.end(), [&](auto& w) { return w.link == name; });
+        if (!known)
+            ctx.failLink(name, "", "not a car body, bogie or wheelset",
+                         "every body to be named by a <rail:suspension> or <rail:wheelset> tag");
+    }
+
+    // Order: front bogie first (larger x), wheelsets front to back.
+    std::sort(bogies.begin(), bogies.end(), [&](auto& a, auto& b) { return links[a].designPosition[0] > links[b].designPosition[0]; });
+    std::sort(wheelTags.begin(), wheelTags.end(), [&](auto& a, auto& b) {
+        return links[a.link].designPosition[0] > links[b.link].designPosition[0];
+    });
+    std::map<std::string, int> index;
+    auto add = [&](const std::string& name, BodyRole role) {
+        index[name] = static_cast<int>(d.bodies.size());
+        RigidBodyDescription b = links[name];
+        b.role = role;
+        d.bodies.push_back(b);
+    };
+    add(carBody, BodyRole::CarBody);
+    add(bogies[0], BodyRole::Bogie);
+    add(bogies[1], BodyRole::Bogie);
+    for (int i = 0; i < 4; ++i) {
+        const auto& w = wheelTags[i];
+        add(w.link, BodyRole::Wheelset);
+        d.wheelsets[i] = WheelsetDescription{3 + i, w.radius, w.contactHalfSpacing, w.profile};
+        const double z = links[w.link].designPosition[2];
+        // The design configuration puts every wheel's lowest point on the rail top.
+        if (std::abs(z - w.radius) > 1e-9)
+            ctx.failJoint(model->getLink(w.link)->parent_joint->name, "<origin> z", formatValue(z),
+                          "the wheel radius " + formatValue(w.radius) + " (the wheels rest on the rail top, z = 0)");
+    }
+
+    for (const auto& s : tags.suspensions) {
+        SuspensionDescription e;
+        e.stage = s.stage == "primary" ? SuspensionStage::Primary : SuspensionStage::Secondary;
+        e.parent = index.at(s.parent);
+        e.child = index.at(s.child);
+        if (e.stage == SuspensionStage::Primary) {
+            if (d.bodies[e.parent].role != BodyRole::Bogie)
+                ctx.failTag("rail:suspension", s.line, "parent", s.parent, "a bogie (primary elements hang wheelsets from bogies)");
+            if (d.bodies[e.child].role != BodyRole::Wheelset)
+                ctx.failTag("rail:suspension", s.line, "child", s.child, "a wheelset named by a <rail:wheelset> tag");
+            const int wheelset = e.child - 3;
+            if (e.parent != VehicleDescription::bogieOfWheelset(wheelset))
+                ctx.failTag("rail:suspension", s.line, "parent", s.parent,
+                            "\"" + d.bodies[VehicleDescription::bogieOfWheelset(wheelset)].link +
+                                "\" (the two front wheelsets belong to the front bogie)");
+        }
+        e.at = s.at;
+        e.stiffness = s.stiffness;
+        e.damping = s.damping;
+        d.suspensions.push_back(e);
+    }
+    for (int i = 0; i < 4; ++i) {
+        if (std::none_of(d.suspensions.begin(), d.suspensions.end(), [&](auto& e) { return e.child == 3 + i; }))
+            ctx.failTag("rail:wheelset", wheelTags[i].line, "link", wheelTags[i].link, "a wheelset held by <rail:suspension stage=\"primary\"> elements");
+    }
+
+    // Declared figures against the bodies: a mismatch means the file was edited inconsistently.
+    const int vline = tags.vehicle.line;
+    const double wheelbaseFront = d.bodies[3].designPosition[0] - d.bodies[4].designPosition[0];
+    const double wheelbaseRear = d.bodies[5].designPosition[0] - d.bodies[6].designPosition[0];
+    const double centres = d.bodies[1].designPosition[0] - d.bodies[2].designPosition[0];
+    const double tolerance = 1e-6; // m: the files give positions to the millimetre or better
+    for (double w : {wheelbaseFront, wheelbaseRear})
+        if (std::abs(w - d.fixedAxleSpacing) > tolerance)
+            ctx.failTag("rail:vehicle", vline, "fixed_axle_spacing", formatValue(d.fixedAxleSpacing),
+                        "the wheelset joint origins' spacing " + formatValue(w) + " m");
+    if (std::abs(centres - d.bogieCentreDistance) > tolerance)
+        ctx.failTag("rail:vehicle", vline, "bogie_centre_distance", formatValue(d.bogieCentreDistance),
+                    "the bogie joint origins' distance " + formatValue(centres) + " m");
+    // The study's trains carry the axle load exactly: total mass = 4 axles × axle load.
+    const double expectedMass = 4.0 * d.axleLoadTonnes * 1000.0;
+    if (std::abs(d.totalMass() - expectedMass) > 1e-9 * expectedMass)
+        ctx.failTag("rail:vehicle", vline, "axle_load_t", formatValue(d.axleLoadTonnes),
+                    "the bodies' total mass / 4000 (total " + formatValue(d.totalMass()) + " kg, not " +
+                        formatValue(expectedMass) + " kg)");
+    return d;
+}
+
+} // namespace trackbed::vehicles

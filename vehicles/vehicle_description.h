@@ -1,0 +1,82 @@
+// VehicleDescription: one rail vehicle (car body, two bogies, four wheelsets, primary and
+// secondary suspension) as read from a URDF file with rail tags (docs/vehicles.md).
+//
+// Frame: the car frame. Origin at the car's centre (midway between the bogie centres) at
+// rail-top level; x forward (running direction), y left, z up. Positions are those of the
+// design configuration, in which every wheel's lowest point is on an undeflected rail top
+// (z = 0). Units SI (kg, m, N/m, N·s/m); the axle load is also kept in tonnes as written.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace trackbed::vehicles {
+
+enum class VehicleType { Trailer, Motor };
+enum class BodyRole { CarBody, Bogie, Wheelset };
+enum class SuspensionStage { Primary, Secondary };
+
+/// A rigid body of the car. Its body frame is the URDF link frame, parallel to the car frame.
+struct RigidBodyDescription {
+    std::string link;
+    BodyRole role = BodyRole::CarBody;
+    double mass = 0.0;                                ///< kg
+    std::array<double, 3> designPosition{};           ///< link origin in the car frame (m)
+    std::array<double, 3> centreOfMass{};             ///< in the link frame (m)
+    /// Central inertia about the centre of mass, link axes: ixx, iyy, izz, ixy, ixz, iyz (kg·m²).
+    std::array<double, 6> inertia{};
+};
+
+/// A linear spring–damper acting in the three car-frame directions between two bodies.
+/// `at` is the attachment point (the same material point of both bodies in the design
+/// configuration). The parent is the body above (car body for the secondary stage, a bogie for
+/// the primary); a positive static preload pushes the parent up and the child down.
+struct SuspensionDescription {
+    SuspensionStage stage = SuspensionStage::Primary;
+    int parent = -1;                                  ///< index into VehicleDescription::bodies
+    int child = -1;
+    std::array<double, 3> at{};                       ///< car frame (m)
+    std::array<double, 3> stiffness{};                ///< kx, ky, kz (N/m)
+    std::array<double, 3> damping{};                  ///< cx, cy, cz (N·s/m)
+};
+
+/// Rail data of one wheelset.
+struct WheelsetDescription {
+    int body = -1;                                    ///< index into VehicleDescription::bodies
+    double radius = 0.0;                              ///< nominal rolling radius (m)
+    double contactHalfSpacing = 0.0;                  ///< |y| of each nominal contact point (m)
+    std::string profile;                              ///< wheel tread profile name
+};
+
+struct VehicleDescription {
+    std::string file;                                 ///< path it was read from
+    std::string name;                                 ///< URDF robot name
+    VehicleType type = VehicleType::Trailer;
+    double axleLoadTonnes = 0.0;                      ///< as declared (t)
+    double length = 0.0;                              ///< full length over couplers (m)
+    double fixedAxleSpacing = 0.0;                    ///< bogie wheelbase (m)
+    double bogieCentreDistance = 0.0;                 ///< m
+    /// bodies[0] the car body, [1] front bogie, [2] rear bogie, [3..6] wheelsets front to back.
+    std::vector<RigidBodyDescription> bodies;
+    /// wheelsets[i] is bodies[3 + i].
+    std::array<WheelsetDescription, 4> wheelsets{};
+    /// Primary elements of wheelset i have child 3 + i; secondary elements child 1 or 2.
+    std::vector<SuspensionDescription> suspensions;
+
+    double totalMass() const;
+    /// Bogie index (1 front, 2 rear) that carries wheelset i (0..3).
+    static int bogieOfWheelset(int wheelset) { return wheelset < 2 ? 1 : 2; }
+};
+
+/// Reads and checks a vehicle description. Throws trackbed::InputError naming the file, the
+/// element and the problem for anything that is missing, unknown, misspelt or unphysical.
+VehicleDescription loadVehicle(const std::string& path);
+
+/// Same, from text; `name` stands for the file in messages (used by tests).
+VehicleDescription parseVehicle(const std::string& urdfText, const std::string& name);
+
+/// "trailer" or "motor".
+const char* toString(VehicleType type);
+
+} // namespace trackbed::vehicles
