@@ -1,0 +1,280 @@
+#include "track/track_description.h"
+
+#include "common/input_error.h"
+#include "common/toml_input.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace trackbed::track {
+
+namespace {
+
+const char* const kLayerNames[] = {"ballast", "bedding_surface", "bedding_underlayer",
+                                   "subgrade_body"};
+
+ElasticMaterial readMaterial(TomlTable& t) {
+    ElasticMaterial m;
+    m.youngsModulus = t.number("youngs_modulus", Range::positive());
+    m.poissonRatio = t.number("poisson_ratio", Range::halfOpen(0.0, 0.5));
+    m.density = t.number("density", Range::positive());
+    return m;
+}
+
+RailSection readRail(TomlTable t) {
+    RailSection r;
+    r.material = readMaterial(t);
+    r.area = t.number("area", Range::positive());
+    r.secondMomentVertical = t.number("second_moment_vertical", Range::positive());
+    r.secondMomentLateral = t.number("second_moment_lateral", Range::positive());
+    r.torsionConstant = t.number("torsion_constant", Range::positive());
+    r.lateralPosition = t.number("lateral_position", Range::positive());
+    t.finish();
+    return r;
+}
+
+Fastener readFastener(TomlTable t) {
+    Fastener f;
+    f.stiffnessVertical = t.number("stiffness_vertical", Range::positive());
+    f.stiffnessLateral = t.number("stiffness_lateral", Range::positive());
+    f.stiffnessLongitudinal = t.number("stiffness_longitudinal", Range::positive());
+    f.dampingVertical = t.number("damping_vertical", Range::nonNegative());
+    f.dampingLateral = t.number("damping_lateral", Range::nonNegative());
+    f.dampingLongitudinal = t.number("damping_longitudinal", Range::nonNegative());
+    f.torsionalStiffness = t.number("torsional_stiffness", Range::positive());
+    f.torsionalDamping = t.number("torsional_damping", Range::nonNegative());
+    f.spacing = t.number("spacing", Range::positive());
+    t.finish();
+    return f;
+}
+
+Sleeper readSleeper(TomlTable t) {
+    Sleeper s;
+    s.material = readMaterial(t);
+    s.length = t.number("length", Range::positive());
+    s.width = t.number("width", Range::positive());
+    s.height = t.number("height", Range::positive());
+    t.finish();
+    return s;
+}
+
+} // namespace
+
+int TrackDescription::sleeperCount() const {
+    return static_cast<int>(std::lround(modelLength / fastener.spacing));
+}
+
+double TrackDescription::ballastTop() const { return layers.empty() ? 0.0 : layers[0].thickness; }
+
+double TrackDescription::embankmentDepthBelowBedding() const {
+    double d = 0.0;
+    for (size_t i = 1; i < layers.size(); ++i) d += layers[i].thickness;
+    return d;
+}
+
+double TrackDescription::baseLevel() const {
+    return -(embankmentDepthBelowBedding() + foundation.thickness);
+}
+
+static TrackDescription readFromTable(TomlTable root) {
+    TrackDescription d;
+    d.sourceFile = root.fileName();
+    d.rail = readRail(root.table("rail"));
+    d.fastener = readFastener(root.table("fastener"));
+    d.sleeper = readSleeper(root.table("sleeper"));
+
+    TomlTable layers = root.table("layers");
+    for (const char* name : kLayerNames) {
+        TomlTable t = layers.table(name);
+        Layer l;
+        l.name = name;
+        l.material = readMaterial(t);
+        l.thickness = t.number("thickness", Range::positive());
+        l.slope = t.number("slope", Range::nonNegative());
+        l.topWidthGiven = t.has("top_width");
+        if (l.topWidthGiven) {
+            l.topWidth = t.number("top_width", Range::positive());
+        } else if (d.layers.empty()) {
+            t.fail("top_width", "(missing)", "the top width of the top layer (ballast)");
+        } else {
+            l.topWidth = d.layers.back().bottomWidth();
+        }
+        // A layer whose top is narrower than the bottom of the layer above would leave the
+        // upper layer's toe hanging in the air: the slopes cross.
+        if (!d.layers.empty() && l.topWidth < d.layers.back().bottomWidth() - 1e-9) {
+            char expected[256];
+            std::snprintf(expected, sizeof expected,
+                          "a top width >= %.6g m, the bottom width of layer '%s' (its top "
+                          "width %.6g m + 2 x slope %.6g x thickness %.6g m); otherwise the "
+                          "side slopes cross",
+                          d.layers.back().bottomWidth(), d.layers.back().name.c_str(),
+                          d.layers.back().topWidth, d.layers.back().slope,
+                          d.layers.back().thickness);
+            t.fail("top_width", formatValue(l.topWidth), expected);
+        }
+        t.finish();
+        d.layers.push_back(l);
+    }
+    layers.finish();
+
+    {
+        TomlTable t = root.table("foundation");
+        d.foundation.material = readMaterial(t);
+        d.foundation.thickness = t.number("thickness", Range::positive());
+        d.foundation.width = t.number("width", Range::positive());
+        const double embankmentBottom = d.layers.back().bottomWidth();
+        if (d.foundation.width < embankmentBottom - 1e-9) {
+            t.fail("width", formatValue(d.foundation.width),
+                   "a width >= " + formatValue(embankmentBottom) +
+                       " m, the bottom width of the subgrade body");
+        }
+        t.finish();
+    }
+
+    {
+        TomlTable t = root.table("model");
+        d.modelLength = t.number("length", Range::positive());
+        const double bays = d.modelLength / d.fastener.spacing;
+        if (std::fabs(bays - std::round(bays)) > 1e-6 || std::lround(bays) < 4) {
+            t.fail("length", formatValue(d.modelLength),
+                   "a whole number (>= 4) of fastener spacings of " +
+                       formatValue(d.fastener.spacing) + " m");
+        }
+        t.finish();
+    }
+
+    {
+        TomlTable t = root.table("mesh");
+        d.mesh.sizeUnderTrack = t.number("size_under_track", Range::positive());
+        d.mesh.sizeFar = t.number("size_far", Range::positive());
+        d.mesh.growth = t.number("growth", 1.3, Range::closed(1.0, 3.0));
+        d.mesh.sizeAlongTrack = t.number("size_along_track", d.mesh.sizeUnderTrack, Range::positive());
+        if (d.mesh.sizeFar < d.mesh.sizeUnderTrack) {
+            t.fail("size_far", formatValue(d.mesh.sizeFar),
+                   "a size >= size_under_track = " + formatValue(d.mesh.sizeUnderTrack));
+        }
+        // An element taller than a layer would blur the layer boundary the study reports on.
+        for (const Layer& l : d.layers) {
+            if (d.mesh.sizeUnderTrack > l.thickness) {
+                t.fail("size_under_track", formatValue(d.mesh.sizeUnderTrack),
+                       "a size <= the thickness " + formatValue(l.thickness) + " m of layer '" +
+                           l.name + "'");
+            }
+        }
+        t.finish();
+    }
+
+    {
+        TomlTable t = root.table("damping");
+        const bool byCoefficients = t.has("rayleigh_alpha") || t.has("rayleigh_beta");
+        const bool byFrequencies =
+            t.has("frequency_low") || t.has("frequency_high") || t.has("damping_ratio");
+        if (byCoefficients == byFrequencies) {
+            t.fail(byCoefficients ? "rayleigh_alpha" : "damping_ratio",
+                   byCoefficients ? "(both forms)" : "(missing)",
+                   "either rayleigh_alpha and rayleigh_beta, or frequency_low, frequency_high "
+                   "and damping_ratio");
+        }
+        if (byCoefficients) {
+            d.damping.alpha = t.number("rayleigh_alpha", Range::nonNegative());
+            d.damping.beta = t.number("rayleigh_beta", Range::nonNegative());
+        } else {
+            const double f1 = t.number("frequency_low", Range::positive());
+            const double f2 = t.number("frequency_high", Range::positive());
+            const double zeta = t.number("damping_ratio", Range::halfOpen(0.0, 1.0));
+            if (f2 <= f1) {
+                t.fail("frequency_high", formatValue(f2),
+                       "a frequency > frequency_low = " + formatValue(f1));
+            }
+            // Chopra, Dynamics of Structures, eq. 11.4.9: ζ at ω1 and ω2 for C = αM + βK.
+            const double w1 = 2.0 * M_PI * f1, w2 = 2.0 * M_PI * f2;
+            d.damping.alpha = 2.0 * zeta * w1 * w2 / (w1 + w2);
+            d.damping.beta = 2.0 * zeta / (w1 + w2);
+            d.damping.frequencyLow = f1;
+            d.damping.frequencyHigh = f2;
+            d.damping.ratio = zeta;
+        }
+        t.finish();
+    }
+
+    {
+        TomlTable t = root.table("boundaries");
+        d.boundaries.fixedBase = t.boolean("fixed_base");
+        if (!d.boundaries.fixedBase) {
+            t.fail("fixed_base", "false", "true (only a fixed base is implemented)");
+        }
+        d.boundaries.absorbingCutFaces = t.boolean("absorbing_cut_faces");
+        t.finish();
+    }
+    root.finish();
+
+    // Cross-checks between tables.
+    const Layer& ballast = d.layers.front();
+    if (d.sleeper.length > ballast.topWidth + 1e-9) {
+        throw InputError(InputLocation{d.sourceFile, 0, "sleeper.length"},
+                         formatValue(d.sleeper.length),
+                         "a sleeper length <= the ballast top width " +
+                             formatValue(ballast.topWidth) + " m");
+    }
+    if (d.rail.lateralPosition >= 0.5 * d.sleeper.length) {
+        throw InputError(InputLocation{d.sourceFile, 0, "rail.lateral_position"},
+                         formatValue(d.rail.lateralPosition),
+                         "a rail position < half the sleeper length " +
+                             formatValue(0.5 * d.sleeper.length) + " m");
+    }
+    if (d.sleeper.width >= d.fastener.spacing) {
+        throw InputError(InputLocation{d.sourceFile, 0, "sleeper.width"},
+                         formatValue(d.sleeper.width),
+                         "a sleeper width < the fastener spacing " +
+                             formatValue(d.fastener.spacing) + " m");
+    }
+    return d;
+}
+
+TrackDescription readTrackDescription(const std::string& path) {
+    return readFromTable(TomlTable::parseFile(path));
+}
+
+TrackDescription parseTrackDescription(const std::string& text, const std::string& name) {
+    return readFromTable(TomlTable::parseString(text, name));
+}
+
+std::string definitionText(const TrackDescription& d) {
+    std::ostringstream o;
+    o.precision(17);
+    auto mat = [&](const std::string& p, const ElasticMaterial& m) {
+        o << p << ".E = " << m.youngsModulus << "\n"
+          << p << ".nu = " << m.poissonRatio << "\n"
+          << p << ".rho = " << m.density << "\n";
+    };
+    o << "trackbed track description v1\n";
+    mat("rail", d.rail.material);
+    o << "rail.A = " << d.rail.area << "\nrail.Iy = " << d.rail.secondMomentVertical
+      << "\nrail.Iz = " << d.rail.secondMomentLateral << "\nrail.J = " << d.rail.torsionConstant
+      << "\nrail.y = " << d.rail.lateralPosition << "\n";
+    const Fastener& f = d.fastener;
+    o << "fastener.k = " << f.stiffnessLongitudinal << " " << f.stiffnessLateral << " "
+      << f.stiffnessVertical << " " << f.torsionalStiffness << "\nfastener.c = "
+      << f.dampingLongitudinal << " " << f.dampingLateral << " " << f.dampingVertical << " "
+      << f.torsionalDamping << "\nfastener.spacing = " << f.spacing << "\n";
+    mat("sleeper", d.sleeper.material);
+    o << "sleeper.size = " << d.sleeper.length << " " << d.sleeper.width << " "
+      << d.sleeper.height << "\n";
+    for (const Layer& l : d.layers) {
+        mat("layer." + l.name, l.material);
+        o << "layer." << l.name << ".geometry = " << l.thickness << " " << l.topWidth << " "
+          << l.slope << "\n";
+    }
+    mat("foundation", d.foundation.material);
+    o << "foundation.geometry = " << d.foundation.thickness << " " << d.foundation.width << "\n";
+    o << "model.length = " << d.modelLength << "\n";
+    o << "mesh = " << d.mesh.sizeUnderTrack << " " << d.mesh.sizeFar << " " << d.mesh.growth
+      << " " << d.mesh.sizeAlongTrack << "\n";
+    o << "damping = " << d.damping.alpha << " " << d.damping.beta << "\n";
+    o << "boundaries = " << d.boundaries.fixedBase << " " << d.boundaries.absorbingCutFaces
+      << "\n";
+    return o.str();
+}
+
+} // namespace trackbed::track

@@ -1,0 +1,126 @@
+// TrackDescription: everything that defines the track–subgrade model, read from a TOML
+// description file (tracks/*.toml) through the checked reader trackbed::TomlTable.
+//
+// Frame: track frame, x along the track (running direction), y lateral (left positive), z up.
+// Origin on the track centreline at the top of the bedding surface layer (= bottom of the
+// ballast) at the first cross-section x = 0. Depth below the bedding surface is z = −depth.
+// Units: SI throughout (Pa, kg/m³, m, N/m, N·s/m); the files state the same units.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace trackbed::track {
+
+/// Linear isotropic elastic solid.
+struct ElasticMaterial {
+    double youngsModulus = 0.0; ///< E (Pa)
+    double poissonRatio = 0.0;  ///< ν, in [0, 0.5)
+    double density = 0.0;       ///< ρ (kg/m³)
+};
+
+/// One rail's cross-section and material; both rails are equal.
+struct RailSection {
+    ElasticMaterial material;
+    double area = 0.0;                 ///< A (m²)
+    double secondMomentVertical = 0.0; ///< I_y (m⁴): bending in the x–z plane (about y)
+    double secondMomentLateral = 0.0;  ///< I_z (m⁴): bending in the x–y plane (about z)
+    double torsionConstant = 0.0;      ///< St-Venant J (m⁴); torsional stiffness G J
+    double lateralPosition = 0.0;      ///< |y| of each rail centre line (m); left +, right −
+};
+
+/// One fastener (rail pad and clip) per rail per sleeper: a spring–damper between the rail
+/// node and the sleeper's rail-seat node.
+struct Fastener {
+    double stiffnessVertical = 0.0;     ///< N/m, along z
+    double stiffnessLateral = 0.0;      ///< N/m, along y
+    double stiffnessLongitudinal = 0.0; ///< N/m, along x
+    double dampingVertical = 0.0;       ///< N·s/m
+    double dampingLateral = 0.0;
+    double dampingLongitudinal = 0.0;
+    double torsionalStiffness = 0.0;    ///< N·m/rad, rail roll (about x) against the sleeper
+    double torsionalDamping = 0.0;      ///< N·m·s/rad
+    double spacing = 0.0;               ///< sleeper (fastener) spacing along x (m)
+};
+
+/// A sleeper: a rectangular solid block, centred on the track centreline, on the ballast.
+struct Sleeper {
+    ElasticMaterial material;
+    double length = 0.0; ///< along y (m)
+    double width = 0.0;  ///< along x (m)
+    double height = 0.0; ///< along z (m)
+};
+
+/// One embankment layer: a trapezoid in the cross-section, extruded along x.
+struct Layer {
+    std::string name;    ///< "ballast", "bedding_surface", "bedding_underlayer", "subgrade_body"
+    ElasticMaterial material;
+    double thickness = 0.0; ///< m
+    double topWidth = 0.0;  ///< full width at the top (m); resolved (see topWidthGiven)
+    bool topWidthGiven = false; ///< false: the top width is the bottom width of the layer above
+    double slope = 0.0;     ///< side slope 1:n, n = horizontal per vertical (≥ 0)
+    double bottomWidth() const { return topWidth + 2.0 * slope * thickness; }
+};
+
+/// The foundation soil block below the embankment; its bottom is the fixed base.
+struct Foundation {
+    ElasticMaterial material;
+    double thickness = 0.0; ///< m
+    double width = 0.0;     ///< full width along y (m), ≥ the embankment's bottom width
+};
+
+/// Target element sizes. Under the track (|y| ≤ ballast top half-width, depth ≤ ballast and
+/// bedding surface) elements are about `sizeUnderTrack`; away from it sizes grow by at most
+/// `growth` per element up to `sizeFar`. Along x the sleepers fix the grid (sleeper edges and
+/// centres are nodes); gaps between sleepers are split into pieces ≤ `sizeAlongTrack`.
+struct MeshSizes {
+    double sizeUnderTrack = 0.0; ///< m
+    double sizeFar = 0.0;        ///< m
+    double growth = 1.3;         ///< ratio of neighbouring element sizes, in [1, 3]
+    double sizeAlongTrack = 0.0; ///< m
+};
+
+/// Rayleigh damping C = α M + β K (plus the dashpots in FullModel::extraDamping).
+struct RayleighDamping {
+    double alpha = 0.0; ///< 1/s
+    double beta = 0.0;  ///< s
+    /// When given by two frequencies and a ratio, what was given (0 otherwise).
+    double frequencyLow = 0.0, frequencyHigh = 0.0, ratio = 0.0;
+};
+
+struct Boundaries {
+    bool fixedBase = true;          ///< all DOFs of the foundation's bottom nodes fixed
+    bool absorbingCutFaces = true;  ///< Lysmer–Kuhlemeyer dashpots on x = 0, x = L, y = ±W/2
+};
+
+struct TrackDescription {
+    std::string sourceFile; ///< where it was read from (for messages)
+    RailSection rail;
+    Fastener fastener;
+    Sleeper sleeper;
+    std::vector<Layer> layers; ///< top to bottom: ballast, bedding_surface, bedding_underlayer, subgrade_body
+    Foundation foundation;
+    double modelLength = 0.0;  ///< along x (m), a whole number of fastener spacings
+    MeshSizes mesh;
+    RayleighDamping damping;
+    Boundaries boundaries;
+
+    int sleeperCount() const;
+    /// z of the top of the ballast (= bottom of the sleepers), m.
+    double ballastTop() const;
+    /// z of the bottom of the foundation (the base), m.
+    double baseLevel() const;
+    /// Depth (below the bedding surface) of the bottom of the subgrade body, m.
+    double embankmentDepthBelowBedding() const;
+};
+
+/// Reads and checks a track description; throws InputError naming the file, key, value and
+/// what was expected for any bad or unknown entry.
+TrackDescription readTrackDescription(const std::string& path);
+/// The same from text (`name` stands for the file in messages); used by tests.
+TrackDescription parseTrackDescription(const std::string& text, const std::string& name);
+
+/// Every value that defines the model, one "key = value" per line (full precision).
+std::string definitionText(const TrackDescription& track);
+
+} // namespace trackbed::track
