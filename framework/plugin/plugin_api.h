@@ -22,6 +22,9 @@
 // A plugin keeps no mutable global state and registers nothing from static constructors.
 #pragma once
 
+// The interfaces a plugin implements, so that one include is enough for a plugin source.
+#include "framework/api/scenario.h"
+#include "framework/api/track_coupling.h"
 #include "framework/plugin/build_tag.h"
 #include "framework/plugin/registry.h"
 
