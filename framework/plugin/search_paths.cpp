@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 #include <system_error>
+#include <utility>
 
 #ifndef TRACKBED_BUILD_PLUGIN_DIR
 #error "TRACKBED_BUILD_PLUGIN_DIR must be defined by the build (framework/CMakeLists.txt)"
@@ -56,27 +57,19 @@ void appendEnvironment(std::vector<SearchDir>& dirs, const char* variable) {
 // The build tree is the parent of its plugin directory (CMAKE_BINARY_DIR/plugins).
 fs::path buildTree() { return fs::path(TRACKBED_BUILD_PLUGIN_DIR).lexically_normal().parent_path(); }
 
-bool isInside(const fs::path& file, const fs::path& dir) {
-    const std::string f = file.lexically_normal().string();
-    std::string d = dir.lexically_normal().string();
-    if (!d.empty() && d.back() != '/') {
-        d += '/';
-    }
-    return f.compare(0, d.size(), d) == 0;
-}
-
-// The installed libdir as configured (TRACKBED_INSTALL_PLUGIN_DIR is <libdir>/trackbed/plugins)
-// and as found next to the loaded library; both, without duplicates.
-std::vector<fs::path> installedLibDirs() {
-    std::vector<fs::path> dirs;
+// The installed libdir found next to the loaded library (so a moved or staged prefix works)
+// and the one the build was configured for (TRACKBED_INSTALL_PLUGIN_DIR is
+// <libdir>/trackbed/plugins), with their origins, without duplicates.
+std::vector<std::pair<fs::path, std::string>> installedLibDirs() {
+    std::vector<std::pair<fs::path, std::string>> dirs;
     const std::string library = frameworkLibraryPath();
     if (!library.empty()) {
-        dirs.push_back(fs::path(library).parent_path());
+        dirs.emplace_back(fs::path(library).parent_path(), "install prefix");
     }
     const fs::path configured =
         fs::path(TRACKBED_INSTALL_PLUGIN_DIR).lexically_normal().parent_path().parent_path();
-    if (std::find(dirs.begin(), dirs.end(), configured) == dirs.end()) {
-        dirs.push_back(configured);
+    if (dirs.empty() || dirs.front().first != configured) {
+        dirs.emplace_back(configured, "configured install prefix");
     }
     return dirs;
 }
@@ -84,19 +77,19 @@ std::vector<fs::path> installedLibDirs() {
 // share/trackbed/<what> relative to a libdir: <prefix>/lib or <prefix>/lib/<multiarch>.
 std::vector<SearchDir> installedDataDirs(const std::string& what) {
     std::vector<SearchDir> dirs;
-    for (const fs::path& libDir : installedLibDirs()) {
+    const auto libDirs = installedLibDirs();
+    for (const auto& [libDir, origin] : libDirs) {
         for (const fs::path& prefix : {libDir.parent_path(), libDir.parent_path().parent_path()}) {
             const fs::path candidate = prefix / "share" / "trackbed" / what;
             if (isDirectory(candidate)) {
-                dirs.push_back(makeDir(candidate, "install prefix"));
+                dirs.push_back(makeDir(candidate, origin));
                 break;
             }
         }
     }
-    if (dirs.empty() && !installedLibDirs().empty()) {
-        dirs.push_back(
-            makeDir(installedLibDirs().front().parent_path() / "share" / "trackbed" / what,
-                    "install prefix"));
+    if (dirs.empty() && !libDirs.empty()) {
+        dirs.push_back(makeDir(libDirs.front().first.parent_path() / "share" / "trackbed" / what,
+                               libDirs.front().second));
     }
     return dirs;
 }
@@ -144,12 +137,18 @@ bool runningFromBuildTree() {
     if (library.empty()) {
         return true;
     }
+    // Exactly the directory the build writes the library to: an install prefix may itself lie
+    // inside the build tree (the out-of-tree test installs there), so "somewhere below the
+    // build tree" is not enough.
+#ifdef TRACKBED_BUILD_FRAMEWORK_DIR
+    const fs::path builtDir = TRACKBED_BUILD_FRAMEWORK_DIR;
+#else
+    // framework/CMakeLists.txt leaves the library's output directory at its default.
+    const fs::path builtDir = buildTree() / "framework";
+#endif
     std::error_code error;
-    fs::path tree = fs::weakly_canonical(buildTree(), error);
-    if (error) {
-        tree = buildTree();
-    }
-    return isInside(library, tree);
+    const fs::path expected = fs::weakly_canonical(builtDir, error);
+    return fs::path(library).parent_path() == (error ? builtDir.lexically_normal() : expected);
 }
 
 std::vector<SearchDir> pluginSearchPath() {
@@ -158,8 +157,8 @@ std::vector<SearchDir> pluginSearchPath() {
     if (runningFromBuildTree()) {
         dirs.push_back(makeDir(TRACKBED_BUILD_PLUGIN_DIR, "build tree"));
     } else {
-        for (const fs::path& libDir : installedLibDirs()) {
-            dirs.push_back(makeDir(libDir / "trackbed" / "plugins", "install prefix"));
+        for (const auto& [libDir, origin] : installedLibDirs()) {
+            dirs.push_back(makeDir(libDir / "trackbed" / "plugins", origin));
         }
     }
     return withoutDuplicates(std::move(dirs));

@@ -19,7 +19,9 @@ namespace trackbed {
 
 struct SearchDir {
     std::string path;   ///< absolute or as given in the environment variable
-    std::string origin; ///< "TRACKBED_PLUGIN_PATH", "build tree", "source tree", "install prefix"
+    /// "TRACKBED_PLUGIN_PATH" (or the other variables), "build tree", "source tree",
+    /// "install prefix" (next to the loaded library), "configured install prefix"
+    std::string origin;
     bool exists = false;
 };
 

@@ -1,0 +1,75 @@
+# Install rules and the exported CMake package of trackbed, so that a user can write
+#     find_package(trackbed REQUIRED)
+#     trackbed_add_plugin(my_plugin SOURCES my_plugin.cpp)
+# against an installed trackbed. Included once at the end of the top-level CMakeLists.txt,
+# after every library target exists.
+#
+# Layout under the prefix:
+#   bin/trackbed
+#   <libdir>/libtrackbed_framework.so, libtrackbed_{common,contact,track,vehicles}.a
+#   <libdir>/trackbed/plugins/libtrackbed_*.so           (in-tree plugins, trackbed_add_plugin)
+#   <libdir>/cmake/trackbed/                              (this package)
+#   include/trackbed/<folder>/*.h                         (#include "<folder>/<file>.h")
+#   share/trackbed/vehicles/*.urdf, share/trackbed/tracks/*.toml
+include_guard(GLOBAL)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(TRACKBED_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/trackbed")
+set(_trackbed_libraries trackbed_common trackbed_contact trackbed_track trackbed_vehicles
+  trackbed_framework)
+
+# Exported as trackbed::common, …, trackbed::framework.
+foreach(library ${_trackbed_libraries})
+  string(REPLACE "trackbed_" "" export_name "${library}")
+  set_target_properties(${library} PROPERTIES EXPORT_NAME ${export_name})
+endforeach()
+
+# The installed program and plugins find the installed framework library relative to
+# themselves, so a prefix can be moved (or staged with DESTDIR) and still work.
+set_target_properties(trackbed PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+install(TARGETS trackbed RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS ${_trackbed_libraries}
+  EXPORT trackbedTargets
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/trackbed")
+install(EXPORT trackbedTargets
+  NAMESPACE trackbed::
+  DESTINATION "${TRACKBED_INSTALL_CMAKEDIR}")
+
+# Headers: every library folder's *.h, and the framework's public sub-folders.
+foreach(folder common contact track vehicles framework/api framework/plugin framework/run)
+  file(GLOB headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${folder}/*.h")
+  if(headers)
+    install(FILES ${headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/trackbed/${folder}")
+  endif()
+endforeach()
+
+# Data: the shipped vehicle and track descriptions.
+file(GLOB _trackbed_vehicles CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/vehicles/*.urdf")
+file(GLOB _trackbed_tracks CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tracks/*.toml")
+install(FILES ${_trackbed_vehicles} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/vehicles")
+install(FILES ${_trackbed_tracks} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/tracks")
+
+# The package: config (re-finds the dependencies), version, the plugin helper.
+if(CMAKE_BUILD_TYPE)
+  set(TRACKBED_PACKAGE_BUILD_TYPE "${CMAKE_BUILD_TYPE}")
+else()
+  set(TRACKBED_PACKAGE_BUILD_TYPE "None")
+endif()
+configure_package_config_file(
+  "${CMAKE_CURRENT_LIST_DIR}/trackbedConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/cmake/trackbedConfig.cmake"
+  INSTALL_DESTINATION "${TRACKBED_INSTALL_CMAKEDIR}")
+# Plugins must match the build tag, so only the same minor version is compatible.
+write_basic_package_version_file(
+  "${PROJECT_BINARY_DIR}/cmake/trackbedConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${PROJECT_BINARY_DIR}/cmake/trackbedConfig.cmake"
+  "${PROJECT_BINARY_DIR}/cmake/trackbedConfigVersion.cmake"
+  "${CMAKE_CURRENT_LIST_DIR}/TrackbedPlugin.cmake"
+  DESTINATION "${TRACKBED_INSTALL_CMAKEDIR}")
