@@ -22,6 +22,11 @@ target_compile_definitions(test_plugin_host PRIVATE TEST_PLUGIN_DIR="${TEST_PLUG
 add_dependencies(test_plugin_host ${test_plugins})
 
 # The out-of-tree example, built against an installed trackbed. See out_of_tree_test.cmake.
+# It needs the install rules; the top-level CMakeLists.txt includes them too (include_guard
+# makes the second include a no-op), this include only makes the test independent of order.
+# Label unit: it takes seconds (an install is a copy; the example is one small file, cached by
+# ccache) and it is the only check of the installed package, so it runs with every test run.
+include(TrackbedInstall)
 add_test(NAME test_plugin_out_of_tree
   COMMAND ${CMAKE_COMMAND}
     -DTRACKBED_BINARY_DIR=${PROJECT_BINARY_DIR}
