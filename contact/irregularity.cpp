@@ -79,6 +79,10 @@ void validateIrregularitySpec(const IrregularitySpec& s, const std::string& wher
     validate(s, [&](const std::string& key) { return InputLocation{where, 0, key}; });
 }
 
+void validateIrregularitySpec(const IrregularitySpec& s, const LocationOf& locate) {
+    validate(s, locate);
+}
+
 IrregularitySpec readIrregularitySpec(TomlTable& t) {
     IrregularitySpec s;
     s.fraClass = static_cast<int>(t.integer("class", 1, 6));

@@ -30,6 +30,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace trackbed::contact {
@@ -50,6 +52,11 @@ struct IrregularitySpec {
 /// with its value: class outside 1…6, A < 0, λmin >= λmax, λswitch outside (λmin, λmax)
 /// with Sato on, length <= 0, dx <= 0 or dx > λmin/2 (Nyquist).
 void validateIrregularitySpec(const IrregularitySpec& spec, const std::string& where);
+/// The same checks; `locate` turns a spec key ("class", "sato_A", "lambda_min", "lambda_max",
+/// "lambda_switch", "length", "dx") into the location quoted in the message (for example
+/// a command-line option name).
+void validateIrregularitySpec(const IrregularitySpec& spec,
+                              const std::function<InputLocation(const std::string&)>& locate);
 
 /// Reads a spec from a TOML table. Keys (all checked; only `class` is required):
 /// class (1…6), sato_A (>= 0), lambda_min, lambda_max, lambda_switch (m), seed (>= 0),

@@ -1,0 +1,15 @@
+# Runs EXE with ARGS (a comma-separated list) and fails unless the exit code is exactly EXPECT_RC and
+# stderr contains EXPECT_TEXT. Used for the command line's bad-input cases (exit 2).
+string(REPLACE "," ";" ARGS "${ARGS}")
+execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+string(FIND "${err}" "${EXPECT_TEXT}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "stderr does not mention '${EXPECT_TEXT}':\n${err}")
+endif()
+if(DEFINED MUST_NOT_EXIST AND EXISTS "${MUST_NOT_EXIST}")
+  message(FATAL_ERROR "${MUST_NOT_EXIST} was written although the input was refused")
+endif()
+message(STATUS "exit ${rc}: ${err}")
