@@ -53,6 +53,21 @@ struct HertzEllipse {
     double curvatureB = 0.0;      ///< relative curvature ½(wheelLateral + railLateral), 1/m
 };
 
+/// The load-independent part of an ellipse: solve it once per curvature set (for example
+/// per entry of a contact-geometry table) and scale it per load with atLoad(), which costs
+/// one cube root. a, b, approach below are per N^{1/3}, per N^{1/3} and per N^{2/3}.
+struct HertzEllipseShape {
+    HertzEllipse unit; ///< the ellipse for a load of 1 N
+
+    /// The ellipse at `load` N (>= 0).
+    HertzEllipse atLoad(double load) const;
+};
+
+/// Shape from the curvatures and materials (the costly eccentricity solve, ~1 µs).
+/// Throws NumericalError as calcHertzEllipse does.
+HertzEllipseShape calcHertzEllipseShape(const ContactCurvatures& curvatures,
+                                        const ElasticMaterial& wheel, const ElasticMaterial& rail);
+
 /// Ellipse for a normal load (N, >= 0; 0 gives a = b = δ = 0 but a valid G).
 /// Throws NumericalError if A <= 0 or B <= 0 (no elliptic contact: conformal or concave
 /// beyond the other body's convexity).

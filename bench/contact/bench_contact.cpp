@@ -40,9 +40,13 @@ int main() {
         kin[i].yawRate = 1e-3;
     }
     double sink = 0.0;
-    const int steps = 20000;
-    const auto t0 = Clock::now();
-    for (int s = 0; s < steps; ++s) {
+    // One 64-wheel step; solveEllipse = true solves the eccentricity per wheel and step,
+    // false scales a shape solved once (what a tabulated contact geometry allows).
+    ContactCurvatures curv;
+    curv.wheelRolling = wheelRollingCurvature(0.42, 0.05);
+    curv.railLateral = 1.0 / 0.3;
+    const HertzEllipseShape shape = calcHertzEllipseShape(curv, steel, steel);
+    auto step = [&](int s, bool solveEllipse) {
         for (int i = 0; i < kWheelsets; ++i) {
             const double y = kin[i].lateralDisplacement + 1e-9 * s;
             const WheelContactPoint left{0.42 + 0.05 * y, 0.05, 0.7465};
@@ -52,19 +56,30 @@ int main() {
             const Creepages* creep[2] = {&xi.left, &xi.right};
             for (int w = 0; w < 2; ++w) {
                 const double load = hertz.force(1.05e-4 + 1e-9 * ((s + i + w) % 7));
-                ContactCurvatures k;
-                k.wheelRolling = wheelRollingCurvature(wheels[w]->rollingRadius, wheels[w]->contactAngle);
-                k.railLateral = 1.0 / 0.3;
-                const HertzEllipse e = calcHertzEllipse(k, load, steel, steel);
+                HertzEllipse e;
+                if (solveEllipse) {
+                    ContactCurvatures k = curv;
+                    k.wheelRolling = wheelRollingCurvature(wheels[w]->rollingRadius, wheels[w]->contactAngle);
+                    e = calcHertzEllipse(k, load, steel, steel);
+                } else {
+                    e = shape.atLoad(load);
+                }
                 const CreepCoefficients f = calcCreepCoefficients(e.a, e.b, shear, 0.25);
                 const CreepForces fc = calcCreepForces(f, *creep[w], load);
                 sink += load + fc.fx + fc.fy + fc.mz;
             }
         }
-    }
+    };
+    const int steps = 20000;
+    const auto t0 = Clock::now();
+    for (int s = 0; s < steps; ++s) step(s, true);
     const auto t1 = Clock::now();
+    for (int s = 0; s < steps; ++s) step(s, false);
+    const auto t2 = Clock::now();
     const double contactPerSecond = 2.0 * kWheelsets * steps / seconds(t0, t1);
     const double stepsPerSecond = steps / seconds(t0, t1);
+    const double cachedPerSecond = 2.0 * kWheelsets * steps / seconds(t1, t2);
+    const double cachedStepsPerSecond = steps / seconds(t1, t2);
 
     IrregularitySpec spec;
     spec.fraClass = 6;
@@ -87,14 +102,17 @@ int main() {
     const double nsPerEval = 1e9 * seconds(e0, e1) / evals;
 
     std::printf("contact, 64 wheels (Hertz + ellipse + Kalker + creepages + forces):\n");
-    std::printf("  %.3g wheel evaluations/s, %.3g 64-wheel steps/s (%.1f us per step)\n",
+    std::printf("  ellipse solved per wheel:  %.3g wheel evaluations/s, %.3g steps/s (%.1f us per step)\n",
                 contactPerSecond, stepsPerSecond, 1e6 / stepsPerSecond);
+    std::printf("  ellipse shape cached:      %.3g wheel evaluations/s, %.3g steps/s (%.1f us per step)\n",
+                cachedPerSecond, cachedStepsPerSecond, 1e6 / cachedStepsPerSecond);
     std::printf("irregularity, 10 km two rails at 0.1 m (%zu-point grid, period %.0f m):\n",
                 sample.gridSize(), sample.period());
     std::printf("  generation %.3f s; one vertical() evaluation %.1f ns\n", generation, nsPerEval);
     std::printf("(checksum %g)\n", sink);
     std::printf("{\"bench\":\"contact\",\"wheel_evaluations_per_s\":%.6g,\"steps_64_wheels_per_s\":%.6g,"
+                "\"wheel_evaluations_cached_shape_per_s\":%.6g,"
                 "\"irregularity_10km_generation_s\":%.6g,\"irregularity_eval_ns\":%.4g}\n",
-                contactPerSecond, stepsPerSecond, generation, nsPerEval);
+                contactPerSecond, stepsPerSecond, cachedPerSecond, generation, nsPerEval);
     return 0;
 }

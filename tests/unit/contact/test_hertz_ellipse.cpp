@@ -116,3 +116,17 @@ TEST(HertzEllipse, RejectsNonElliptic) {
     k.railLateral = 3.0;
     EXPECT_THROW(calcHertzEllipse(k, 1e5, {}, {}), trackbed::NumericalError);
 }
+
+TEST(HertzEllipse, ShapeScalesWithLoadAsHertz) {
+    // a, b ∝ N^{1/3} and δ ∝ N^{2/3}: 8× the load doubles the axes and quadruples δ.
+    ContactCurvatures k;
+    k.wheelRolling = wheelRollingCurvature(0.42, 0.05);
+    k.railLateral = 1.0 / 0.3;
+    const auto shape = calcHertzEllipseShape(k, {}, {});
+    const auto e1 = shape.atLoad(1e4), e8 = shape.atLoad(8e4);
+    EXPECT_NEAR(e8.a, 2 * e1.a, 1e-15);
+    EXPECT_NEAR(e8.b, 2 * e1.b, 1e-15);
+    EXPECT_NEAR(e8.approach, 4 * e1.approach, 1e-17);
+    EXPECT_EQ(shape.atLoad(-1.0).a, 0.0); // no load, no ellipse
+    EXPECT_DOUBLE_EQ(shape.atLoad(-1.0).contactConstant, e1.contactConstant);
+}
