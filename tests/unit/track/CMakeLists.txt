@@ -1,0 +1,9 @@
+# Unit tests of the track–subgrade full-order model (fast; label unit).
+trackbed_add_gtest(test_track_description LABEL unit SOURCES test_track_description.cpp
+  LIBRARIES trackbed_track)
+trackbed_add_gtest(test_track_hexahedron LABEL unit SOURCES test_hexahedron_element.cpp
+  LIBRARIES trackbed_track)
+trackbed_add_gtest(test_track_rail_on_fasteners LABEL unit SOURCES test_rail_on_fasteners.cpp
+  LIBRARIES trackbed_track)
+trackbed_add_gtest(test_track_mesh LABEL unit SOURCES test_track_mesh.cpp
+  LIBRARIES trackbed_track)
