@@ -1,10 +1,11 @@
-// Test plugin: registers one trivial scenario and one trivial track coupling, as a real
-// plugin would (one registration function, TRACKBED_REGISTER_PLUGIN at the foot).
+// Test plugin: registers one trivial scenario and one track coupling whose factory throws, as a
+// real plugin would (one registration function, TRACKBED_REGISTER_PLUGIN at the foot).
 #include "framework/api/scenario.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_api.h"
 
 #include <memory>
+#include <stdexcept>
 
 namespace {
 
@@ -21,24 +22,15 @@ public:
                 const std::string&) const override {}
 };
 
-class TrivialCoupling final : public trackbed::TrackCoupling {
-public:
-    void build(SimTK::MultibodySystem&, SimTK::GeneralForceSubsystem&,
-               const trackbed::vehicles::TrainModel&, const trackbed::CouplingSetup&) override {}
-    void initialize(SimTK::State&) const override {}
-    void sample(const SimTK::State&, trackbed::CouplingSample&) const override {}
-    void check(const SimTK::State&) const override {}
-    std::vector<trackbed::ProbeSpec> probes() const override { return {}; }
-    std::string trackModelHash() const override { return "none"; }
-    double trackStart() const override { return 0.0; }
-    double trackEnd() const override { return 1.0; }
-};
-
 void registerGoodPlugin(trackbed::Registry& registry) {
     registry.addScenario("test-trivial", "a scenario with one empty case",
                          [] { return std::make_unique<TrivialScenario>(); });
-    registry.addTrackCoupling("test-rigid", "a coupling that adds nothing",
-                              [] { return std::make_unique<TrivialCoupling>(); });
+    // A coupling whose factory fails: shows the host reports an exception thrown in plugin
+    // code (and keeps this test free of the still-changing TrackCoupling methods).
+    registry.addTrackCoupling("test-unmakeable", "a coupling that cannot be made",
+                              []() -> std::unique_ptr<trackbed::TrackCoupling> {
+                                  throw std::runtime_error("test coupling refuses to be made");
+                              });
 }
 
 } // namespace

@@ -65,7 +65,7 @@ TEST(PluginHost, LoadsAndRegistersAGoodPlugin) {
     EXPECT_EQ(plugin.apiVersion, TRACKBED_PLUGIN_API_VERSION);
     EXPECT_EQ(plugin.buildTag, PluginHost::hostBuildTag());
     ASSERT_TRUE(host.registry().hasScenario("test-trivial"));
-    ASSERT_TRUE(host.registry().hasTrackCoupling("test-rigid"));
+    ASSERT_TRUE(host.registry().hasTrackCoupling("test-unmakeable"));
 
     // Objects made by the plugin's factories work through the interfaces.
     std::unique_ptr<trackbed::Scenario> scenario = host.registry().makeScenario("test-trivial");
@@ -74,7 +74,14 @@ TEST(PluginHost, LoadsAndRegistersAGoodPlugin) {
     const auto cases = scenario->cases(trackbed::ParameterSet{});
     ASSERT_EQ(cases.size(), 1u);
     EXPECT_EQ(cases.front().id, "trivial-case");
-    EXPECT_NE(host.registry().makeTrackCoupling("test-rigid"), nullptr);
+    // An exception thrown by a factory inside the plugin reaches the host with the plugin named.
+    try {
+        host.registry().makeTrackCoupling("test-unmakeable");
+        ADD_FAILURE() << "the failing factory made an object";
+    } catch (const std::runtime_error& error) {
+        EXPECT_TRUE(contains(error.what(), "test coupling refuses to be made")) << error.what();
+        EXPECT_TRUE(contains(error.what(), plugin.file)) << error.what();
+    }
 
     // The listing says which file each registration came from.
     for (const trackbed::RegistryEntry& entry : host.registry().entries()) {
