@@ -1,0 +1,6 @@
+# Validation of the full-order track–subgrade model (slow: label validation).
+trackbed_add_gtest(validation_track_boussinesq LABEL validation SOURCES test_boussinesq_block.cpp
+  LIBRARIES trackbed_track)
+trackbed_add_gtest(validation_track_convergence LABEL validation SOURCES test_heavy_haul_convergence.cpp
+  LIBRARIES trackbed_track TIMEOUT 1800)
+target_include_directories(validation_track_convergence PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/track)
