@@ -50,10 +50,33 @@ struct ReducedModel {
     Eigen::MatrixXd probeStressZZRows;    ///< probes × n (Pa per unit q), tension positive
     Eigen::MatrixXd probeDisplacementZRows; ///< probes × n (m per unit q)
 
+    // --- quasi-static part (coordinates [dynamicCount, size())) -------------------------
+    // Rail-node generalized loads P (force on uz, moment on θy of each rail node; a point
+    // force Fz at (r, x) gives P = Fz · railHermite weights on the two nodes of its
+    // segment), indexed by railDofIndex(). These matrices give the contribution of the
+    // quasi-static coordinates directly from P, so a caller need not form full rows:
+    //   w_qs(rail DOF j) = Σ_l quasiStaticRailFlexibility(j, l) · P_l     (m or rad)
+    //   σzz_qs(probe p)  = Σ_l quasiStaticProbeStressZZ(p, l) · P_l       (Pa)
+    //   uz_qs(probe p)   = Σ_l quasiStaticProbeDisplacementZ(p, l) · P_l  (m)
+    // Each equals Σ_{i ≥ dynamicCount} row_i · (row_l,i / ω_i²), computed as (exact full-order
+    // static flexibility) − (dynamic part), so dynamic + quasi-static statics are exact.
+    Eigen::MatrixXd quasiStaticRailFlexibility;   ///< railDofCount() × railDofCount()
+    Eigen::MatrixXd quasiStaticProbeStressZZ;     ///< probes × railDofCount()
+    Eigen::MatrixXd quasiStaticProbeDisplacementZ;///< probes × railDofCount()
+
     std::string hash;              ///< cache key of the FullModel definition + reduction settings
     std::string method;            ///< e.g. "load-dependent Ritz, 1068 static + 2x200 Krylov"
 
     int size() const { return static_cast<int>(omegaSquared.size()); }
+    /// Rail-node DOFs of both rails: 2 per node (uz, θy), rail 0 first.
+    int railDofCount() const {
+        return 2 * static_cast<int>(rails[0].x.size() + rails[1].x.size());
+    }
+    /// Index of (rail, node, component) in the quasi-static matrices; component 0 = uz,
+    /// 1 = θy.
+    int railDofIndex(int rail, int node, int component) const {
+        return (rail == 0 ? 0 : 2 * static_cast<int>(rails[0].x.size())) + 2 * node + component;
+    }
     double railStart(int r) const { return rails[r].x.front(); }
     double railEnd(int r) const { return rails[r].x.back(); }
 

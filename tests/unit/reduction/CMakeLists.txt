@@ -1,2 +1,15 @@
+add_library(trackbed_reduction_test_models STATIC small_track_model.cpp)
+target_link_libraries(trackbed_reduction_test_models PUBLIC trackbed_track)
+
 trackbed_add_gtest(test_reduction_sparse_cholesky LABEL unit SOURCES test_sparse_cholesky.cpp
   LIBRARIES trackbed_track)
+trackbed_add_gtest(test_reduction_eigen_solver LABEL unit SOURCES test_eigen_solver.cpp
+  LIBRARIES trackbed_reduction_test_models)
+trackbed_add_gtest(test_reduction_rows LABEL unit SOURCES test_reduced_model_rows.cpp
+  LIBRARIES trackbed_track)
+trackbed_add_gtest(test_reduction_model_reduction LABEL unit SOURCES test_model_reduction.cpp
+  LIBRARIES trackbed_reduction_test_models)
+trackbed_add_gtest(test_reduction_moving_load_validation LABEL validation
+  SOURCES test_reduced_vs_full_moving_load.cpp LIBRARIES trackbed_reduction_test_models)
+trackbed_add_gtest(test_reduction_cache LABEL unit SOURCES test_reduced_model_cache.cpp
+  LIBRARIES trackbed_reduction_test_models)

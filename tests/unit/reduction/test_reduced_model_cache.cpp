@@ -1,0 +1,121 @@
+// The reduced-model cache: a round trip is exact; a missing, truncated, corrupted file, a
+// file of another format version or of another hash is refused (the caller rebuilds).
+#include "track/reduced_model_cache.h"
+
+#include "track/model_reduction.h"
+#include "small_track_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <unistd.h>
+
+namespace trackbed::track {
+namespace {
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void writeAll(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), bytes.size());
+}
+
+class ReducedModelCache : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        testing::SmallTrackSettings s;
+        s.length = 3.6;
+        s.latticeWidth = 5;
+        s.latticeDepth = 2;
+        ReductionSettings rs;
+        rs.krylovBlocks = 2;
+        model_ = new ReducedModel(reduceModel(testing::makeSmallTrackModel(s), rs));
+    }
+    static void TearDownTestSuite() { delete model_; }
+    void SetUp() override {
+        path_ = std::string(TRACKBED_BINARY_DIR) + "/reduced-cache-test-" +
+                std::to_string(::getpid()) + ".bin";
+        saveReducedModel(*model_, path_);
+    }
+    void TearDown() override { std::remove(path_.c_str()); }
+    static ReducedModel* model_;
+    std::string path_;
+};
+ReducedModel* ReducedModelCache::model_ = nullptr;
+
+TEST_F(ReducedModelCache, RoundTripIsBitExact) {
+    CacheMiss why = CacheMiss::malformed;
+    const auto loaded = loadReducedModel(path_, model_->hash, &why);
+    ASSERT_TRUE(loaded.has_value()) << describe(why);
+    EXPECT_EQ(why, CacheMiss::none);
+    // Raw doubles are written and read back: equality is exact, no tolerance needed.
+    EXPECT_EQ(loaded->omegaSquared, model_->omegaSquared);
+    EXPECT_EQ(loaded->dynamicCount, model_->dynamicCount);
+    EXPECT_EQ(loaded->damping, model_->damping);
+    EXPECT_EQ(loaded->dampingIsDiagonal, model_->dampingIsDiagonal);
+    for (int r = 0; r < 2; ++r) {
+        EXPECT_EQ(loaded->rails[r].x, model_->rails[r].x);
+        EXPECT_EQ(loaded->rails[r].uzRows, model_->rails[r].uzRows);
+        EXPECT_EQ(loaded->rails[r].thetaYRows, model_->rails[r].thetaYRows);
+        EXPECT_EQ(loaded->rails[r].y, model_->rails[r].y);
+    }
+    EXPECT_EQ(loaded->probeStressZZRows, model_->probeStressZZRows);
+    EXPECT_EQ(loaded->probeDisplacementZRows, model_->probeDisplacementZRows);
+    EXPECT_EQ(loaded->quasiStaticRailFlexibility, model_->quasiStaticRailFlexibility);
+    EXPECT_EQ(loaded->quasiStaticProbeStressZZ, model_->quasiStaticProbeStressZZ);
+    ASSERT_EQ(loaded->probes.size(), model_->probes.size());
+    EXPECT_EQ(loaded->probes.back().label, model_->probes.back().label);
+    EXPECT_EQ(loaded->method, model_->method);
+}
+
+TEST_F(ReducedModelCache, MissingFileIsAMiss) {
+    CacheMiss why;
+    EXPECT_FALSE(loadReducedModel(path_ + ".absent", model_->hash, &why));
+    EXPECT_EQ(why, CacheMiss::missing);
+}
+
+TEST_F(ReducedModelCache, AnotherHashIsRefused) {
+    CacheMiss why;
+    std::string other = model_->hash;
+    other[0] = other[0] == '0' ? '1' : '0';
+    EXPECT_FALSE(loadReducedModel(path_, other, &why));
+    EXPECT_EQ(why, CacheMiss::otherHash);
+}
+
+TEST_F(ReducedModelCache, TruncatedFileIsRefused) {
+    const std::string bytes = readAll(path_);
+    for (size_t keep : {size_t{5}, size_t{30}, bytes.size() / 2, bytes.size() - 1}) {
+        writeAll(path_, bytes.substr(0, keep));
+        CacheMiss why;
+        EXPECT_FALSE(loadReducedModel(path_, model_->hash, &why)) << keep;
+        EXPECT_EQ(why, CacheMiss::truncated) << keep;
+    }
+}
+
+TEST_F(ReducedModelCache, AnotherVersionIsRefused) {
+    std::string bytes = readAll(path_);
+    bytes[8] = static_cast<char>(bytes[8] + 1); // the u32 version follows the 8-byte magic
+    writeAll(path_, bytes);
+    CacheMiss why;
+    EXPECT_FALSE(loadReducedModel(path_, model_->hash, &why));
+    EXPECT_EQ(why, CacheMiss::otherVersion);
+}
+
+TEST_F(ReducedModelCache, CorruptedPayloadIsRefused) {
+    std::string bytes = readAll(path_);
+    bytes[bytes.size() / 2] ^= 0x5a;
+    writeAll(path_, bytes);
+    CacheMiss why;
+    EXPECT_FALSE(loadReducedModel(path_, model_->hash, &why));
+    EXPECT_EQ(why, CacheMiss::badChecksum);
+    writeAll(path_, "not a cache file at all, but long enough to hold a header........");
+    EXPECT_FALSE(loadReducedModel(path_, model_->hash, &why));
+    EXPECT_EQ(why, CacheMiss::badMagic);
+}
+
+} // namespace
+} // namespace trackbed::track

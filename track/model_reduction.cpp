@@ -1,0 +1,395 @@
+// Load-dependent Ritz reduction; see model_reduction.h for the method.
+#include "track/model_reduction.h"
+
+#include "common/input_error.h"
+#include "track/sparse_solver.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace trackbed::track {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Bumped whenever the algorithm or the ReducedModel layout changes, so old caches miss.
+constexpr const char* reductionFormat = "trackbed-reduction-ldr-1";
+
+// Columns per sparse-times-dense product: bounds the temporaries to n × 256.
+constexpr Eigen::Index chunkColumns = 256;
+
+// The loaded DOFs in railDofIndex order: rail 0 nodes (uz, θy), then rail 1.
+std::vector<int> railLoadDofs(const FullModel& full) {
+    std::vector<int> dofs;
+    for (int r = 0; r < 2; ++r) {
+        const RailDofs& rail = full.rails[r];
+        if (rail.uz.size() != rail.x.size() || rail.thetaY.size() != rail.x.size() ||
+            rail.x.size() < 2)
+            throw NumericalError("reduceModel: rail " + std::to_string(r) + " has " +
+                                 std::to_string(rail.x.size()) + " node positions, " +
+                                 std::to_string(rail.uz.size()) + " uz and " +
+                                 std::to_string(rail.thetaY.size()) +
+                                 " θy DOFs; expected at least 2 nodes with both DOFs free");
+        for (size_t i = 0; i < rail.x.size(); ++i) {
+            for (int dof : {rail.uz[i], rail.thetaY[i]}) {
+                if (dof < 0 || dof >= full.dofCount)
+                    throw NumericalError("reduceModel: rail " + std::to_string(r) + " node " +
+                                         std::to_string(i) + " at x = " +
+                                         formatValue(rail.x[i]) +
+                                         " m has a fixed or invalid vertical DOF (" +
+                                         std::to_string(dof) + "); rail nodes must be free");
+                dofs.push_back(dof);
+            }
+        }
+    }
+    return dofs;
+}
+
+// Y = A X for a sparse A and a tall dense X, column chunk by chunk (keeps Eigen's
+// temporaries small) and then Gram = Xᵀ (A X) if wanted.
+Eigen::MatrixXd gram(const SparseMatrix& A, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
+    // Returns Xᵀ A Y.
+    Eigen::MatrixXd G(X.cols(), Y.cols());
+    Eigen::MatrixXd AY;
+    for (Eigen::Index c0 = 0; c0 < Y.cols(); c0 += chunkColumns) {
+        const Eigen::Index k = std::min(chunkColumns, Y.cols() - c0);
+        AY.noalias() = A * Y.middleCols(c0, k);
+        G.middleCols(c0, k).noalias() = X.transpose() * AY;
+    }
+    return G;
+}
+
+Eigen::MatrixXd symmetric(const Eigen::MatrixXd& A) { return 0.5 * (A + A.transpose()); }
+
+// Rows `dofs` of a tall matrix.
+Eigen::MatrixXd selectRows(const Eigen::MatrixXd& X, const std::vector<int>& dofs) {
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(dofs.size()), X.cols());
+    for (size_t i = 0; i < dofs.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = X.row(dofs[i]);
+    return out;
+}
+
+// M-orthogonalises R against span(X0) (Gram G0 = X0ᵀ M X0, factor given) and against the
+// M-orthonormal blocks Z, one pass.
+void orthogonalise(const SparseMatrix& M, const Eigen::MatrixXd& X0,
+                   const Eigen::LLT<Eigen::MatrixXd>& g0Factor,
+                   const std::vector<Eigen::MatrixXd>& Z, Eigen::MatrixXd& R) {
+    Eigen::MatrixXd MR(R.rows(), R.cols());
+    for (Eigen::Index c0 = 0; c0 < R.cols(); c0 += chunkColumns) {
+        const Eigen::Index k = std::min(chunkColumns, R.cols() - c0);
+        MR.middleCols(c0, k).noalias() = M * R.middleCols(c0, k);
+    }
+    const Eigen::MatrixXd c0 = g0Factor.solve(X0.transpose() * MR);
+    R.noalias() -= X0 * c0;
+    for (const Eigen::MatrixXd& z : Z) {
+        const Eigen::MatrixXd c = z.transpose() * MR;
+        R.noalias() -= z * c;
+    }
+}
+
+// The DOFs where a sparse matrix has entries (its column support).
+std::vector<int> columnSupport(const SparseMatrix& A) {
+    std::vector<int> cols;
+    for (int c = 0; c < A.outerSize(); ++c) {
+        bool any = false;
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+            if (it.value() != 0.0) any = true;
+        if (any) cols.push_back(c);
+    }
+    return cols;
+}
+
+} // namespace
+
+std::string ReductionSettings::describe() const {
+    std::ostringstream s;
+    s.precision(17);
+    s << "krylovBlocks=" << krylovBlocks << "\nkrylovBlockSize=" << krylovBlockSize
+      << "\ndeflationTolerance=" << deflationTolerance << "\ndynamicCutoffHz=" << dynamicCutoffHz
+      << "\n";
+    return s.str();
+}
+
+std::string reductionHash(const FullModel& full, const ReductionSettings& settings) {
+    // FNV-1a, 64 bit (Fowler–Noll–Vo; offset basis and prime from the reference description).
+    std::uint64_t h = 14695981039346656037ull;
+    auto mix = [&h](const std::string& text) {
+        for (unsigned char c : text) {
+            h ^= c;
+            h *= 1099511628211ull;
+        }
+    };
+    mix(reductionFormat);
+    mix("\n--definition--\n");
+    mix(full.definition);
+    mix("\n--settings--\n");
+    mix(settings.describe());
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings,
+                         ReductionStatistics* statistics) {
+    const auto tStart = Clock::now();
+    ReductionStatistics stats;
+    const Eigen::Index n = full.dofCount;
+    if (full.stiffness.rows() != n || full.mass.rows() != n)
+        throw NumericalError("reduceModel: K is " + std::to_string(full.stiffness.rows()) +
+                             " and M " + std::to_string(full.mass.rows()) + " rows, dofCount " +
+                             std::to_string(n));
+    const std::vector<int> loaded = railLoadDofs(full);
+    const Eigen::Index m0 = static_cast<Eigen::Index>(loaded.size());
+
+    // 1. Static block X0 = K⁻¹ F, F = unit loads on the rail-node DOFs.
+    auto t0 = Clock::now();
+    SparseCholesky kFactor;
+    kFactor.factorize(full.stiffness);
+    stats.factorSeconds = secondsSince(t0);
+    stats.factorBytes = kFactor.factorBytes();
+    t0 = Clock::now();
+    Eigen::MatrixXd X0(n, m0);
+    {
+        Eigen::MatrixXd F, Xc;
+        for (Eigen::Index c0 = 0; c0 < m0; c0 += chunkColumns) {
+            const Eigen::Index k = std::min(chunkColumns, m0 - c0);
+            F.setZero(n, k);
+            for (Eigen::Index j = 0; j < k; ++j) F(loaded[c0 + j], j) = 1.0;
+            kFactor.solveInto(F, Xc);
+            X0.middleCols(c0, k) = Xc;
+        }
+    }
+    // Full-order static flexibility at the rail DOFs: G_F = Fᵀ K⁻¹ F (exact, symmetric).
+    const Eigen::MatrixXd railFlexibility = symmetric(selectRows(X0, loaded));
+    stats.staticVectors = static_cast<int>(m0);
+    stats.staticSolveSeconds = secondsSince(t0);
+
+    // Scale the static columns to unit M-norm so Grams are well scaled.
+    t0 = Clock::now();
+    Eigen::MatrixXd G0 = symmetric(gram(full.mass, X0, X0));
+    const Eigen::VectorXd scale = G0.diagonal().cwiseSqrt().cwiseInverse();
+    X0 = X0 * scale.asDiagonal();
+    G0 = symmetric(scale.asDiagonal() * G0 * scale.asDiagonal());
+    // X0ᵀ K X0 = Xᵀ F (scaled): K's projection without a sparse product.
+    const Eigen::MatrixXd K00 =
+        symmetric(scale.asDiagonal() * railFlexibility * scale.asDiagonal());
+    const Eigen::LLT<Eigen::MatrixXd> g0Factor(G0);
+    if (g0Factor.info() != Eigen::Success)
+        throw NumericalError("reduceModel: the static responses to rail-node loads are "
+                             "numerically dependent (mass Gram not positive definite)");
+
+    // 2. Krylov blocks.
+    std::vector<Eigen::MatrixXd> Z;
+    if (settings.krylovBlocks > 0 && settings.krylovBlockSize > 0) {
+        // Start: the lowest Ritz vectors of the static block (most of the dynamic content).
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(K00, G0);
+        if (ritz0.info() != Eigen::Success)
+            throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
+        const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, m0);
+        Eigen::MatrixXd start = X0 * ritz0.eigenvectors().leftCols(b0);
+        for (int block = 0; block < settings.krylovBlocks; ++block) {
+            Eigen::MatrixXd MS(n, start.cols());
+            for (Eigen::Index c0 = 0; c0 < start.cols(); c0 += chunkColumns) {
+                const Eigen::Index k = std::min(chunkColumns, start.cols() - c0);
+                MS.middleCols(c0, k).noalias() = full.mass * start.middleCols(c0, k);
+            }
+            Eigen::MatrixXd R;
+            kFactor.solveInto(MS, R);
+            MS.resize(0, 0);
+            // Unit M-norm columns, so residual norms below are fractions of the original.
+            const Eigen::VectorXd norms = gram(full.mass, R, R).diagonal().cwiseSqrt();
+            R = R * norms.cwiseInverse().asDiagonal();
+            // Classical Gram–Schmidt twice is enough for orthogonality to round-off
+            // (Giraud, Langou, Rozložník 2005).
+            orthogonalise(full.mass, X0, g0Factor, Z, R);
+            orthogonalise(full.mass, X0, g0Factor, Z, R);
+            // Principal directions of what is left; drop those below the tolerance.
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(symmetric(gram(full.mass, R, R)));
+            const Eigen::VectorXd& sigma = residual.eigenvalues(); // increasing
+            const double floor = settings.deflationTolerance * settings.deflationTolerance;
+            Eigen::Index keep = 0;
+            while (keep < sigma.size() && sigma[sigma.size() - 1 - keep] > floor &&
+                   keep < settings.krylovBlockSize)
+                ++keep;
+            stats.deflatedVectors += static_cast<int>(R.cols() - keep);
+            if (keep == 0) break;
+            const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
+            const Eigen::VectorXd s = sigma.tail(keep).cwiseSqrt().cwiseInverse();
+            Eigen::MatrixXd Znew = R * (V * s.asDiagonal());
+            R.resize(0, 0);
+            // One more pass and a Cholesky-QR: the kept directions were small residuals, so
+            // restore orthogonality and unit M-norm to round-off.
+            orthogonalise(full.mass, X0, g0Factor, Z, Znew);
+            const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
+            if (zz.info() != Eigen::Success)
+                throw NumericalError("reduceModel: Krylov block " + std::to_string(block + 1) +
+                                     " lost rank after deflation");
+            Znew = zz.matrixU().solve<Eigen::OnTheRight>(Znew);
+            stats.krylovVectors += static_cast<int>(Znew.cols());
+            start = Znew;
+            Z.push_back(std::move(Znew));
+        }
+    }
+    stats.krylovSeconds = secondsSince(t0);
+
+    // 3. Rayleigh–Ritz on [X0 | Z].
+    t0 = Clock::now();
+    Eigen::Index mz = 0;
+    for (const auto& z : Z) mz += z.cols();
+    const Eigen::Index m = m0 + mz;
+    Eigen::MatrixXd Zall(n, mz);
+    {
+        Eigen::Index c = 0;
+        for (auto& z : Z) {
+            Zall.middleCols(c, z.cols()) = z;
+            c += z.cols();
+            z.resize(0, 0);
+        }
+    }
+    Eigen::MatrixXd Kr(m, m), Mr(m, m);
+    Kr.topLeftCorner(m0, m0) = K00;
+    Mr.topLeftCorner(m0, m0) = G0;
+    if (mz > 0) {
+        const Eigen::MatrixXd MX0Z = gram(full.mass, X0, Zall);
+        Mr.topRightCorner(m0, mz) = MX0Z;
+        Mr.bottomLeftCorner(mz, m0) = MX0Z.transpose();
+        Mr.bottomRightCorner(mz, mz) = gram(full.mass, Zall, Zall);
+        // X0ᵀ K Z = (K X0)ᵀ Z = (F · scale)ᵀ Z: rows of Z at the loaded DOFs.
+        const Eigen::MatrixXd KX0Z = scale.asDiagonal() * selectRows(Zall, loaded);
+        Kr.topRightCorner(m0, mz) = KX0Z;
+        Kr.bottomLeftCorner(mz, m0) = KX0Z.transpose();
+        Kr.bottomRightCorner(mz, mz) = gram(full.stiffness, Zall, Zall);
+    }
+    Kr = symmetric(Kr);
+    Mr = symmetric(Mr);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Kr, Mr);
+    if (ritz.info() != Eigen::Success)
+        throw NumericalError("reduceModel: final Rayleigh–Ritz (" + std::to_string(m) +
+                             " vectors) failed: the basis is numerically dependent");
+    const Eigen::VectorXd lambda = ritz.eigenvalues();
+    const Eigen::MatrixXd& Y = ritz.eigenvectors(); // Yᵀ Mr Y = I, Yᵀ Kr Y = diag(λ)
+    if (lambda[0] <= 0.0)
+        throw NumericalError("reduceModel: non-positive Ritz value " + formatValue(lambda[0]));
+
+    // Rows of Φ = [X0 | Z] Y at a set of DOFs.
+    auto basisRows = [&](const std::vector<int>& dofs) {
+        Eigen::MatrixXd B(static_cast<Eigen::Index>(dofs.size()), m);
+        B.leftCols(m0) = selectRows(X0, dofs);
+        if (mz > 0) B.rightCols(mz) = selectRows(Zall, dofs);
+        return B;
+    };
+    // S Φ for a sparse recovery matrix S (rows × n).
+    auto recoveryRows = [&](const SparseMatrix& S) {
+        Eigen::MatrixXd B(S.rows(), m);
+        B.leftCols(m0) = S * X0;
+        if (mz > 0) B.rightCols(mz) = S * Zall;
+        return B;
+    };
+
+    ReducedModel red;
+    red.omegaSquared = lambda;
+    const double cutoff = 2.0 * M_PI * settings.dynamicCutoffHz;
+    red.dynamicCount = static_cast<int>(
+        std::upper_bound(lambda.data(), lambda.data() + m, cutoff * cutoff) - lambda.data());
+    const int nd = red.dynamicCount;
+
+    const Eigen::MatrixXd U = basisRows(loaded) * Y; // rail DOFs × m, railDofIndex order
+    int offset = 0;
+    for (int r = 0; r < 2; ++r) {
+        const RailDofs& src = full.rails[r];
+        ReducedModel::Rail& dst = red.rails[r];
+        const int nodes = static_cast<int>(src.x.size());
+        dst.y = src.y;
+        dst.zTop = src.zTop;
+        dst.x = src.x;
+        dst.uzRows.resize(nodes, m);
+        dst.thetaYRows.resize(nodes, m);
+        for (int i = 0; i < nodes; ++i) {
+            dst.uzRows.row(i) = U.row(offset + 2 * i);
+            dst.thetaYRows.row(i) = U.row(offset + 2 * i + 1);
+        }
+        offset += 2 * nodes;
+    }
+
+    red.probes = full.probes;
+    const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
+    Eigen::MatrixXd probeStaticStress, probeStaticUz;
+    if (probes > 0) {
+        red.probeStressZZRows = recoveryRows(full.probeStressZZ) * Y;
+        // The uz rows of the probe displacement matrix (rows 3p + 2).
+        SparseMatrix pick(probes, full.probeDisplacement.rows());
+        for (Eigen::Index p = 0; p < probes; ++p) pick.insert(p, 3 * p + 2) = 1.0;
+        const SparseMatrix uzRecovery = pick * full.probeDisplacement;
+        red.probeDisplacementZRows = recoveryRows(uzRecovery) * Y;
+        // Full-order static probe response to each unit rail-node load (unscaled X0).
+        probeStaticStress = (full.probeStressZZ * X0) * scale.cwiseInverse().asDiagonal();
+        probeStaticUz = (uzRecovery * X0) * scale.cwiseInverse().asDiagonal();
+    } else {
+        red.probeStressZZRows.resize(0, m);
+        red.probeDisplacementZRows.resize(0, m);
+    }
+
+    // Damping of the dynamic coordinates: Rayleigh part is diagonal in the Ritz basis.
+    red.damping = Eigen::MatrixXd::Zero(nd, nd);
+    for (int i = 0; i < nd; ++i)
+        red.damping(i, i) = full.rayleighAlpha + full.rayleighBeta * lambda[i];
+    red.dampingIsDiagonal = true;
+    if (nd > 0 && full.extraDamping.nonZeros() > 0) {
+        const std::vector<int> support = columnSupport(full.extraDamping);
+        if (!support.empty()) {
+            // Φ_dᵀ C_extra Φ_d using only the DOFs C_extra touches.
+            std::vector<int> where(static_cast<size_t>(n), -1);
+            for (size_t i = 0; i < support.size(); ++i) where[support[i]] = static_cast<int>(i);
+            std::vector<Eigen::Triplet<double>> t;
+            for (int c : support)
+                for (SparseMatrix::InnerIterator it(full.extraDamping, c); it; ++it)
+                    if (where[it.row()] >= 0) t.emplace_back(where[it.row()], where[c], it.value());
+            SparseMatrix Cs(static_cast<Eigen::Index>(support.size()),
+                            static_cast<Eigen::Index>(support.size()));
+            Cs.setFromTriplets(t.begin(), t.end());
+            const Eigen::MatrixXd Pd = basisRows(support) * Y.leftCols(nd);
+            red.damping += symmetric(Pd.transpose() * (Cs * Pd));
+            red.dampingIsDiagonal = false;
+        }
+    }
+
+    // Quasi-static flexibilities = exact static flexibility − dynamic coordinates' share.
+    const Eigen::VectorXd invLambdaD = lambda.head(nd).cwiseInverse();
+    const Eigen::MatrixXd Ud = U.leftCols(nd);
+    red.quasiStaticRailFlexibility =
+        symmetric(railFlexibility - Ud * invLambdaD.asDiagonal() * Ud.transpose());
+    if (probes > 0) {
+        red.quasiStaticProbeStressZZ =
+            probeStaticStress -
+            red.probeStressZZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+        red.quasiStaticProbeDisplacementZ =
+            probeStaticUz -
+            red.probeDisplacementZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+    } else {
+        red.quasiStaticProbeStressZZ.resize(0, m0);
+        red.quasiStaticProbeDisplacementZ.resize(0, m0);
+    }
+
+    red.hash = reductionHash(full, settings);
+    red.method = "load-dependent Ritz, " + std::to_string(m0) + " static + " +
+                 std::to_string(stats.krylovVectors) + " Krylov (" +
+                 std::to_string(Z.size()) + " blocks), " + std::to_string(nd) +
+                 " dynamic <= " + formatValue(settings.dynamicCutoffHz) + " Hz";
+    stats.rayleighRitzSeconds = secondsSince(t0);
+    stats.totalSeconds = secondsSince(tStart);
+    if (statistics) *statistics = stats;
+    return red;
+}
+
+} // namespace trackbed::track

@@ -1,0 +1,66 @@
+// Model reduction of the full-order track–subgrade model by load-dependent Ritz vectors.
+//
+// Basis (u ≈ Φ q), all in the FullModel's free-DOF numbering, track frame, SI:
+//  1. static block: X0 = K⁻¹ F for a unit vertical force and a unit θy moment at every rail
+//     node of both rails. A Hermite-consistent point load anywhere on a rail is a
+//     combination of these columns, so its static response lies in span(X0) exactly.
+//  2. Krylov blocks: S1 = the krylovBlockSize lowest Ritz vectors of the static block, then
+//     X_k = K⁻¹ M S_k, M-orthogonalised against everything before (twice), and the
+//     principal directions of what is left kept (deflating dependent vectors); S_{k+1} = X_k.
+//  3. Rayleigh–Ritz on the whole basis: mass-normalised coordinates, diagonal stiffness,
+//     sorted by ω. K's projection onto X0 is taken from K X0 = F (no sparse product), which
+//     is what keeps the reduced static response equal to the full-order one to round-off.
+// docs/reduction.md gives the reasons and the measurements.
+#pragma once
+
+#include "track/full_model.h"
+#include "track/reduced_model.h"
+
+#include <cstddef>
+#include <string>
+
+namespace trackbed::track {
+
+struct ReductionSettings {
+    /// Krylov enrichment blocks after the static block (0: static Ritz vectors only).
+    /// Each block adds at most one vector per rail seat (the soil sees the rails only
+    /// through the seats), so many small blocks are needed; 20 measured in
+    /// docs/reduction.md.
+    int krylovBlocks = 20;
+    /// Vectors per Krylov block (at most; fewer if deflation drops dependent ones).
+    int krylovBlockSize = 200;
+    /// A Krylov direction whose M-norm, after orthogonalisation against the basis, is below
+    /// this fraction of its norm before is dependent and dropped.
+    double deflationTolerance = 1e-7;
+    /// Coordinates with a frequency at or below this are dynamic, the rest quasi-static.
+    /// 1000 Hz: measured (docs/reduction.md): at 300 Hz the high Ritz vectors, which still
+    /// carry unconverged low-frequency content, lose too much when made quasi-static.
+    double dynamicCutoffHz = 1000.0;
+
+    /// Canonical text of every setting (part of the cache key).
+    std::string describe() const;
+};
+
+/// What the reduction did and how long it took (for the benchmark and `describe track`).
+struct ReductionStatistics {
+    int staticVectors = 0;
+    int krylovVectors = 0;
+    int deflatedVectors = 0;
+    double factorSeconds = 0.0;
+    double staticSolveSeconds = 0.0;
+    double krylovSeconds = 0.0;
+    double rayleighRitzSeconds = 0.0;
+    double totalSeconds = 0.0;
+    std::size_t factorBytes = 0;
+};
+
+/// Cache key: FNV-1a 64-bit of the reduction format version, FullModel::definition and
+/// settings.describe(), as 16 hex digits.
+std::string reductionHash(const FullModel& full, const ReductionSettings& settings);
+
+/// Builds the reduced model. Throws NumericalError if K is not positive definite or the
+/// basis is numerically dependent beyond repair.
+ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings = {},
+                         ReductionStatistics* statistics = nullptr);
+
+} // namespace trackbed::track

@@ -1,0 +1,59 @@
+// Moving vertical point loads on the rails, integrated in time by Newmark's average-
+// acceleration rule (β = 1/4, γ = 1/2: unconditionally stable, no numerical damping), for
+// the full-order model (the reference, factor once) and for the reduced model (the same
+// loads and the same rule on the reduced equations), so that the two can be compared.
+//
+// Frame: track frame (x along the track in the running direction, y left, z up); loads act
+// downward (−z) with the magnitude given. Units SI. Both runs start from static equilibrium
+// under the loads at t = 0.
+#pragma once
+
+#include "track/full_model.h"
+#include "track/reduced_model.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace trackbed::track {
+
+/// A train of axles moving at constant speed: wheel i of each axle is at
+/// x = leadPositionAtStart + speed·t + axleOffsets[i] on both rails. A wheel acts only
+/// while it is on the modelled rail (between its first and last node).
+struct MovingAxleLoads {
+    std::vector<double> axleOffsets; ///< m, relative to the lead axle (≤ 0 behind it)
+    double wheelLoad = 0.0;          ///< N per wheel, downward
+    double speed = 0.0;              ///< m/s
+    double leadPositionAtStart = 0.0;///< m
+};
+
+struct NewmarkSettings {
+    double timeStep = 2.5e-4; ///< s
+    double duration = 0.5;    ///< s
+};
+
+/// Probe histories: row k is time k·Δt (k = 0 … steps).
+struct ProbeHistories {
+    Eigen::VectorXd time;           ///< s
+    Eigen::MatrixXd stressZZ;       ///< Pa, tension positive (steps+1 × probes)
+    Eigen::MatrixXd displacementZ;  ///< m
+    Eigen::MatrixXd accelerationZ;  ///< m/s²
+    double wallSeconds = 0.0;       ///< integration wall time (excluding set-up)
+    double setupSeconds = 0.0;      ///< factorisation / preparation
+};
+
+ProbeHistories runFullOrderNewmark(const FullModel& full, const MovingAxleLoads& loads,
+                                   const NewmarkSettings& settings);
+
+/// The reduced equations of reduced_model.h: dynamic coordinates by Newmark, quasi-static
+/// ones q_i = g_i / ω_i² (their velocity and acceleration follow from the same Newmark
+/// relations, as they would in the full-order run, so the two are compared like for like).
+ProbeHistories runReducedNewmark(const ReducedModel& reduced, const MovingAxleLoads& loads,
+                                 const NewmarkSettings& settings);
+
+/// Zero-phase low-pass: a second-order Butterworth section (bilinear transform, RBJ audio
+/// EQ cookbook form) run forward then backward, i.e. fourth order with no phase shift.
+/// Each column of `signal` is filtered; samples are Δt apart.
+Eigen::MatrixXd lowPassZeroPhase(const Eigen::MatrixXd& signal, double timeStep, double cutoffHz);
+
+} // namespace trackbed::track
