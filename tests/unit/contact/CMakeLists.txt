@@ -28,3 +28,5 @@ if(TARGET trackbed)
     set_tests_properties(test_contact_cli_${_name} PROPERTIES LABELS unit TIMEOUT 60)
   endforeach()
 endif()
+trackbed_add_gtest(test_contact_geometry LABEL unit SOURCES test_contact_geometry.cpp
+  LIBRARIES trackbed_contact)
