@@ -1,7 +1,11 @@
 // Kalker coefficients (table points, stated interpolation), creep coefficients, creep forces
 // with the study's signs, creepages from wheelset kinematics, saturation.
+#include "contact/contact_model_spec.h"
 #include "contact/creepage.h"
 #include "contact/kalker_creep.h"
+
+#include "common/input_error.h"
+#include "common/toml_input.h"
 
 #include <gtest/gtest.h>
 
@@ -174,4 +178,17 @@ TEST(CreepSaturation, OffByDefaultAndBoundedByFriction) {
     const auto small = calcCreepForces(f, {xi, 0, 0}, 1e5, on);
     const double beta = 1e-3;
     EXPECT_NEAR(small.fx / (-f.f11 * xi), 1 - beta / 3 + beta * beta / 27, 1e-9);
+}
+
+TEST(ContactModelSpec, DefaultsAndChecks) {
+    auto t = trackbed::TomlTable::parseString("contact_constant = \"hertz_ellipse\"\nsaturation = true\n", "c.toml");
+    const auto s = readContactModelSpec(t);
+    EXPECT_EQ(s.contactConstant, ContactConstantSource::HertzEllipse);
+    EXPECT_TRUE(s.saturation.enabled);
+    // default shear modulus E/(2(1+0.25)) = 8.24e10 Pa (VALIDATION_DATA §3); exact decimal
+    EXPECT_NEAR(s.shearModulus, 8.24e10, 1.0);
+    auto bad = trackbed::TomlTable::parseString("contact_constant = \"zhai\"\n", "c.toml");
+    EXPECT_THROW(readContactModelSpec(bad), trackbed::InputError);
+    auto typo = trackbed::TomlTable::parseString("frction = 0.3\n", "c.toml");
+    EXPECT_THROW(readContactModelSpec(typo), trackbed::InputError);
 }
