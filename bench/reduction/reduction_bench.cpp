@@ -1,0 +1,142 @@
+// Reduction benchmark (not a test). Run:
+//   bench_reduction [TRACK.toml] [--newmark-seconds S] [--cache-dir DIR]
+// For the track (default tracks/heavy-haul.toml): DOF, mesh + assembly time, reduction
+// build time, cached save/load time, peak memory, time per reduced-model derivative
+// evaluation with 64 wheel loads, and (if S > 0) full-order versus reduced Newmark over S
+// seconds of a four-axle load at 100 km/h: wall-time ratio and peak probe errors.
+// Ends with one JSON line.
+#include "track/assembly.h"
+#include "track/model_reduction.h"
+#include "track/newmark.h"
+#include "track/reduced_model_cache.h"
+#include "track/track_description.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double peakRssGiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0 / 1024.0; // ru_maxrss is in KiB on Linux
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace trackbed::track;
+    std::string trackFile = std::string(TRACKBED_SOURCE_DIR) + "/tracks/heavy-haul.toml";
+    std::string cacheDir = "/tmp";
+    double newmarkSeconds = 0.0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--newmark-seconds" && i + 1 < argc) newmarkSeconds = std::atof(argv[++i]);
+        else if (a == "--cache-dir" && i + 1 < argc) cacheDir = argv[++i];
+        else trackFile = a;
+    }
+    // 1. Full-order model with probes under the track centreline and the left rail.
+    auto t0 = Clock::now();
+    const TrackDescription track = readTrackDescription(trackFile);
+    const double mid = 0.5 * track.modelLength;
+    std::vector<ProbePoint> probes;
+    for (double lateral : {0.0, 0.75})
+        for (double depth : {0.3, 0.7, 1.5, 3.0})
+            probes.push_back({depth, lateral, mid, lateral == 0.0 ? "centreline" : "left"});
+    const FullModel full = buildFullModel(track, probes);
+    const double buildSeconds = since(t0);
+    std::printf("track %s: %d DOF, mesh + assembly %.1f s\n", trackFile.c_str(), full.dofCount,
+                buildSeconds);
+
+    // 2. Reduction.
+    ReductionStatistics stats;
+    const ReducedModel red = reduceModel(full, ReductionSettings{}, &stats);
+    std::printf("reduction: %s\n  factor %.1f s (%.2f GB), static solves %.1f s, Krylov %.1f s, "
+                "Rayleigh-Ritz %.1f s, total %.1f s\n",
+                red.method.c_str(), stats.factorSeconds, stats.factorBytes / 1e9,
+                stats.staticSolveSeconds, stats.krylovSeconds, stats.rayleighRitzSeconds,
+                stats.totalSeconds);
+
+    // 3. Cache.
+    const std::string path = reducedModelCachePath(cacheDir, red.hash);
+    t0 = Clock::now();
+    saveReducedModel(red, path);
+    const double saveSeconds = since(t0);
+    t0 = Clock::now();
+    const auto loaded = loadReducedModel(path, red.hash);
+    const double loadSeconds = since(t0);
+    std::printf("cache %s: save %.3f s, load %.3f s (%s)\n", path.c_str(), saveSeconds,
+                loadSeconds, loaded ? "ok" : "MISS");
+
+    // 4. One derivative evaluation as the coupled force element does it: 64 wheel loads
+    //    (32 axles, both rails) → generalized force of the dynamic coordinates, then
+    //    q̈_d = g_d − D q̇_d − Λ_d q_d.
+    const int nd = red.dynamicCount;
+    Eigen::VectorXd q = Eigen::VectorXd::Random(nd), v = Eigen::VectorXd::Random(nd);
+    Eigen::VectorXd g(nd), acc(nd);
+    Eigen::RowVectorXd row(red.size());
+    const int repeats = 200;
+    t0 = Clock::now();
+    for (int k = 0; k < repeats; ++k) {
+        g.setZero();
+        for (int w = 0; w < 32; ++w)
+            for (int r = 0; r < 2; ++r) {
+                const double x = red.railStart(r) +
+                                 (red.railEnd(r) - red.railStart(r)) * (w + 0.37 * k / repeats) / 32.0;
+                double a[4];
+                const int n0 = red.railHermite(r, x, a);
+                const auto& rail = red.rails[r];
+                g -= 1.5e5 * (a[0] * rail.uzRows.row(n0).head(nd) + a[1] * rail.thetaYRows.row(n0).head(nd) +
+                              a[2] * rail.uzRows.row(n0 + 1).head(nd) +
+                              a[3] * rail.thetaYRows.row(n0 + 1).head(nd)).transpose();
+            }
+        acc = g - red.damping * v - red.omegaSquared.head(nd).cwiseProduct(q);
+    }
+    const double derivativeSeconds = since(t0) / repeats;
+    std::printf("derivative evaluation, 64 wheel loads, %d dynamic coordinates: %.1f us\n", nd,
+                derivativeSeconds * 1e6);
+
+    // 5. Optional Newmark comparison.
+    double ratio = 0, stressErr = 0, accErr = 0;
+    if (newmarkSeconds > 0) {
+        MovingAxleLoads loads;
+        loads.axleOffsets = {0.0, -1.83, -4.03, -5.86};
+        loads.wheelLoad = 1.5e5;
+        loads.speed = 100.0 / 3.6;
+        loads.leadPositionAtStart = mid - 0.5 * loads.speed * newmarkSeconds + 2.9;
+        NewmarkSettings ns;
+        ns.timeStep = 5e-4;
+        ns.duration = newmarkSeconds;
+        const ProbeHistories f = runFullOrderNewmark(full, loads, ns);
+        const ProbeHistories r = runReducedNewmark(red, loads, ns);
+        const Eigen::MatrixXd af = lowPassZeroPhase(f.accelerationZ, ns.timeStep, 100.0);
+        const Eigen::MatrixXd ar = lowPassZeroPhase(r.accelerationZ, ns.timeStep, 100.0);
+        for (Eigen::Index p = 0; p < f.stressZZ.cols(); ++p) {
+            const double sf = f.stressZZ.col(p).cwiseAbs().maxCoeff();
+            const double sr = r.stressZZ.col(p).cwiseAbs().maxCoeff();
+            const double pf = af.col(p).cwiseAbs().maxCoeff(), pr = ar.col(p).cwiseAbs().maxCoeff();
+            stressErr = std::max(stressErr, std::abs(sr - sf) / sf);
+            accErr = std::max(accErr, std::abs(pr - pf) / pf);
+            std::printf("  probe %-10s %.1f m: peak stress %+.2f %%, peak accel %+.1f %%\n",
+                        probes[p].label.c_str(), probes[p].depth, 100 * (sr - sf) / sf,
+                        100 * (pr - pf) / pf);
+        }
+        ratio = r.wallSeconds / f.wallSeconds;
+        std::printf("Newmark %.2f s: full %.1f s, reduced %.3f s (ratio %.4f)\n", newmarkSeconds,
+                    f.wallSeconds, r.wallSeconds, ratio);
+    }
+    std::printf("{\"bench\":\"reduction\",\"dof\":%d,\"build_full_s\":%.2f,\"reduced_dof\":%d,"
+                "\"dynamic_dof\":%d,\"reduction_s\":%.2f,\"factor_GB\":%.3f,\"cache_save_s\":%.3f,"
+                "\"cache_load_s\":%.3f,\"peak_rss_GiB\":%.2f,\"derivative_64_loads_us\":%.2f,"
+                "\"newmark_s\":%.2f,\"newmark_wall_ratio\":%.5f,\"newmark_peak_stress_err\":%.4f,"
+                "\"newmark_peak_accel_err\":%.4f}\n",
+                full.dofCount, buildSeconds, red.size(), nd, stats.totalSeconds,
+                stats.factorBytes / 1e9, saveSeconds, loadSeconds, peakRssGiB(),
+                derivativeSeconds * 1e6, newmarkSeconds, ratio, stressErr, accErr);
+    return loaded ? 0 : 1;
+}
