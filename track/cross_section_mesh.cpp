@@ -170,8 +170,10 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
         for (size_t j = 0; j < ballastTopIds.size(); ++j) {
             if (std::fabs(m.nodes[ballastTopIds[j]].x()) <= half + 1e-9) cols.push_back(int(j));
         }
-        const std::vector<double> rows =
-            uniformPoints(d.ballastTop(), d.ballastTop() + d.sleeper.height, h);
+        // At least two elements through the sleeper's height: a single fully integrated
+        // trilinear hexahedron through a bending member locks in shear and is far too stiff.
+        const std::vector<double> rows = uniformPoints(
+            d.ballastTop(), d.ballastTop() + d.sleeper.height, std::min(h, 0.5 * d.sleeper.height));
         const int nc = static_cast<int>(cols.size());
         std::vector<int> below(nc), current(nc);
         for (size_t i = 0; i < rows.size(); ++i) {

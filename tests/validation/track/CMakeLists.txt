@@ -4,3 +4,6 @@ trackbed_add_gtest(validation_track_boussinesq LABEL validation SOURCES test_bou
 trackbed_add_gtest(validation_track_convergence LABEL validation SOURCES test_heavy_haul_convergence.cpp
   LIBRARIES trackbed_track TIMEOUT 1800)
 target_include_directories(validation_track_convergence PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/track)
+trackbed_add_gtest(validation_track_calculix LABEL validation SOURCES test_calculix_comparison.cpp
+  LIBRARIES trackbed_track)
+target_include_directories(validation_track_calculix PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/track)
