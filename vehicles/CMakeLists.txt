@@ -8,3 +8,9 @@ target_link_libraries(trackbed_vehicles PUBLIC trackbed_common Eigen3::Eigen)
 target_compile_options(trackbed_vehicles PRIVATE -Wall -Wextra)
 target_link_libraries(trackbed_vehicles PUBLIC SimTKsimbody SimTKmath SimTKcommon
   urdfdom::urdfdom_model trackbed::tinyxml)
+# Debian's Simbody 3.7 is built without NDEBUG, and some of its inline State code changes layout
+# with NDEBUG (SimTKcommon/internal/StateImpl.h, CacheEntryInfo). A translation unit that emits
+# that code with NDEBUG defined corrupts the State at run time (a crash in realizeTopology), so
+# this library's Simbody code is compiled as the library was. Its asserts stay active; they
+# are cheap.
+target_compile_options(trackbed_vehicles PRIVATE -UNDEBUG)

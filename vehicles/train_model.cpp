@@ -124,8 +124,11 @@ TrainModel buildTrain(SimTK::MultibodySystem& system, SimTK::SimbodyMatterSubsys
     SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, options.gravity);
     SimTK::Force::Custom suspension(forces, new SuspensionForce(std::move(elements)));
     train.suspensionForce = suspension.getForceIndex();
-    if (options.standInSupport)
+    if (options.standInSupport) {
+        train.standInStiffness = options.standInStiffness;
+        train.standInDamping = options.standInDamping;
         train.standInForce = addWheelStandIn(forces, train, options.standInStiffness, options.standInDamping);
+    }
     return train;
 }
 

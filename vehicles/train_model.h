@@ -77,6 +77,7 @@ struct TrainModel {
     std::vector<WheelsetInTrain> wheelsets; ///< front to back over the whole train
     SimTK::ForceIndex suspensionForce;
     SimTK::ForceIndex standInForce; ///< invalid when built without the stand-in
+    double standInStiffness = 0.0, standInDamping = 0.0; ///< as built (N/m, N·s/m per wheel)
 
     /// Mobilities that are degrees of freedom (all but the prescribed reference slider).
     int countFreeDof(const SimTK::State& state) const;

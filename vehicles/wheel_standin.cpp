@@ -33,6 +33,20 @@ std::vector<double> WheelStandIn::calcWheelForces(const SimTK::State& state) con
     return f;
 }
 
+std::vector<double> calcStandInWheelForces(const TrainModel& train, const SimTK::State& state) {
+    std::vector<double> f;
+    for (const auto& w : train.wheelsets) {
+        for (int side = 0; side < 2; ++side) {
+            const SimTK::Vec3& station = side == 0 ? w.leftContactStation : w.rightContactStation;
+            const double z = w.body.findStationLocationInGround(state, station)[2];
+            const double vz = w.body.findStationVelocityInGround(state, station)[2];
+            f.push_back((side == 0 ? w.staticLoadLeft : w.staticLoadRight) - train.standInStiffness * z -
+                        train.standInDamping * vz);
+        }
+    }
+    return f;
+}
+
 SimTK::ForceIndex addWheelStandIn(SimTK::GeneralForceSubsystem& forces, const TrainModel& train,
                                   double stiffness, double damping) {
     std::vector<StandInWheel> wheels;

@@ -44,6 +44,10 @@ private:
     double stiffness_, damping_;
 };
 
+/// The stand-in force on every wheel of a train built with it (front to back, left then right,
+/// N, up); the state must be realized to Velocity.
+std::vector<double> calcStandInWheelForces(const TrainModel& train, const SimTK::State& state);
+
 /// Adds a stand-in under every wheel of `train` (front to back, left then right) and returns
 /// the force's index. `stiffness` N/m and `damping` N·s/m per wheel.
 SimTK::ForceIndex addWheelStandIn(SimTK::GeneralForceSubsystem& forces, const TrainModel& train,

@@ -1,0 +1,11 @@
+trackbed_add_gtest(test_vehicles_description LABEL unit SOURCES test_vehicle_description.cpp
+  LIBRARIES trackbed_vehicles)
+trackbed_add_gtest(test_vehicles_train LABEL unit SOURCES test_train_model.cpp
+  LIBRARIES trackbed_vehicles)
+trackbed_add_gtest(test_vehicles_frequencies LABEL unit SOURCES test_natural_frequencies.cpp
+  LIBRARIES trackbed_vehicles)
+# The command line's exit code for bad vehicle files: runs the built `trackbed`.
+trackbed_add_gtest(test_vehicles_cli LABEL unit SOURCES test_describe_vehicle_cli.cpp
+  LIBRARIES trackbed_vehicles)
+add_dependencies(test_vehicles_cli trackbed)
+target_compile_definitions(test_vehicles_cli PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")

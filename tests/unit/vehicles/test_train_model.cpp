@@ -1,0 +1,141 @@
+// The Simbody train: DOF count, and static equilibrium on the stand-in over 10 s.
+#include "vehicles/train_model.h"
+#include "vehicles/wheel_standin.h"
+#include "vehicle_files.h"
+
+#include <gtest/gtest.h>
+
+#include <simmath/RungeKutta3Integrator.h>
+
+#include <cmath>
+
+namespace tv = trackbed::vehicles;
+
+namespace {
+
+struct Built {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    tv::TrainModel train;
+    Built(const tv::Consist& consist, const tv::TrainOptions& options) {
+        train = tv::buildTrain(system, matter, forces, consist, options);
+    }
+};
+
+tv::TrainOptions running() {
+    tv::TrainOptions o;
+    o.speed = 80.0 / 3.6;
+    o.frontAxleX0 = 12.5;
+    return o;
+}
+
+} // namespace
+
+TEST(TrainModel, ThirtyEightDofPerCarForOneAndEightCars) {
+    for (const auto& file : tv::testing::shippedVehicleFiles()) {
+        const auto vehicle = tv::loadVehicle(file);
+        for (int cars : {1, 8}) {
+            Built b(tv::uniformConsist(vehicle, cars), running());
+            const SimTK::State& s = b.system.realizeTopology();
+            EXPECT_EQ(b.train.countFreeDof(s), 38 * cars) << file;
+            // The one extra mobility is the prescribed reference slider, not a DOF.
+            EXPECT_EQ(s.getNU(), 38 * cars + 1) << file;
+            EXPECT_EQ(b.train.reference.getNumU(s), 1);
+            // Ground, reference, and per car 3 free bodies, 4 massless carriers, 4 wheelsets.
+            EXPECT_EQ(b.matter.getNumBodies(), 2 + 11 * cars);
+            EXPECT_EQ(static_cast<int>(b.train.wheelsets.size()), 4 * cars);
+        }
+    }
+}
+
+TEST(TrainModel, WheelsetHandlesDescribeContactGeometry) {
+    const auto vehicle = tv::loadVehicle(tv::testing::shippedVehicleFiles()[3]); // 30 t
+    Built b(tv::uniformConsist(vehicle, 2), running());
+    const auto& w = b.train.wheelsets;
+    ASSERT_EQ(w.size(), 8u);
+    EXPECT_DOUBLE_EQ(w[0].nominalX, 0.0); // the reference origin is the leading wheelset
+    // Positions are sums of a few millimetre-exact numbers: 1e-9 m.
+    EXPECT_NEAR(w[0].nominalX - w[1].nominalX, 1.86, 1e-9);
+    EXPECT_NEAR(w[1].nominalX - w[2].nominalX, 9.926 - 1.86, 1e-9);
+    EXPECT_NEAR(w[0].nominalX - w[4].nominalX, 13.65, 1e-9);
+    EXPECT_EQ(w[5].car, 1);
+    EXPECT_EQ(w[5].indexInCar, 1);
+    EXPECT_DOUBLE_EQ(w[0].leftContactStation[1], w[0].contactHalfSpacing);
+    EXPECT_DOUBLE_EQ(w[0].rightContactStation[2], -0.42);
+    // In the design configuration every contact station is on the rail top.
+    SimTK::State s = b.system.realizeTopology();
+    b.system.realize(s, SimTK::Stage::Position);
+    for (const auto& ws : w) {
+        const SimTK::Vec3 p = ws.body.findStationLocationInGround(s, ws.leftContactStation);
+        EXPECT_NEAR(p[2], 0.0, 1e-12); // round-off of a few additions
+        EXPECT_NEAR(p[0], 12.5 + ws.nominalX, 1e-12);
+    }
+}
+
+// Static equilibrium: the design configuration must stay put for 10 s at 80 km/h, and the
+// stand-in forces must equal axle load · g / 2. A wrong preload would sag the car body by
+// W/k ≈ 40 mm within the first second; an error in the frames would show as a drift.
+// Bound on the drift: 1e-9 m (rad). Round-off in the force balance of forces ~1e5 N is
+// ~1e-11 N, i.e. displacements of ~1e-17 m on the softest springs (~1e6 N/m); the integrator
+// adds its truncation error on that. 1 nm is six orders below the millimetre responses the
+// model is for and still far above what exact equilibrium gives.
+void checkNoDrift(const tv::Consist& consist, bool fixedStep, const std::string& what) {
+    Built b(consist, running());
+    SimTK::State s = b.system.realizeTopology();
+    b.system.realizeModel(s);
+    const SimTK::Vector q0 = s.getQ();
+    std::unique_ptr<SimTK::Integrator> integ;
+    if (fixedStep) {
+        integ = std::make_unique<SimTK::RungeKutta3Integrator>(b.system);
+        integ->setFixedStepSize(1e-3);
+    } else {
+        integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(b.system);
+        integ->setAccuracy(1e-6);
+    }
+    SimTK::TimeStepper ts(b.system, *integ);
+    ts.initialize(s);
+    ts.stepTo(10.0);
+    const SimTK::State& end = integ->getState();
+    const int slider = b.train.reference.getFirstQIndex(end);
+    double drift = 0;
+    for (int i = 0; i < end.getNQ(); ++i)
+        if (i != slider) drift = std::max(drift, std::abs(end.getQ()[i] - q0[i]));
+    EXPECT_LT(drift, 1e-9) << what;
+    double speedDrift = 0;
+    const int sliderU = b.train.reference.getFirstUIndex(end);
+    for (int i = 0; i < end.getNU(); ++i)
+        if (i != sliderU) speedDrift = std::max(speedDrift, std::abs(end.getU()[i]));
+    EXPECT_LT(speedDrift, 1e-9) << what; // same bound per second
+    // The reference frame moved at the prescribed speed (1e-9 m on 222 m: round-off of t·v).
+    EXPECT_NEAR(end.getQ()[slider], 12.5 + 80.0 / 3.6 * 10.0, 1e-9);
+    b.system.realize(end, SimTK::Stage::Velocity);
+    ASSERT_TRUE(b.train.standInForce.isValid());
+    const auto forces = tv::calcStandInWheelForces(b.train, end);
+    ASSERT_EQ(forces.size(), 8 * consist.cars.size());
+    for (size_t i = 0; i < forces.size(); ++i) {
+        const auto& v = *consist.cars[i / 8].vehicle;
+        const double expected = v.axleLoadTonnes * 1000.0 * tv::kStandardGravity / 2.0;
+        EXPECT_NEAR(forces[i], expected, 1e-3 * expected) << what << " wheel " << i; // the 0.1 %
+    }
+}
+
+TEST(TrainModel, StaticEquilibriumOneCarFixedStepEveryDescription) {
+    for (const auto& file : tv::testing::shippedVehicleFiles())
+        checkNoDrift(tv::uniformConsist(tv::loadVehicle(file), 1), true, file);
+}
+
+TEST(TrainModel, StaticEquilibriumEightCarsErrorControlledEveryDescription) {
+    for (const auto& file : tv::testing::shippedVehicleFiles())
+        checkNoDrift(tv::uniformConsist(tv::loadVehicle(file), 8), false, file);
+}
+
+TEST(TrainModel, StaticWheelLoadsOfAConsistFrontToBackLeftThenRight) {
+    const auto v = tv::loadVehicle(tv::testing::shippedVehicleFiles()[0]);
+    const auto loads = tv::calcStaticWheelLoads(tv::uniformConsist(v, 8));
+    ASSERT_EQ(loads.size(), 64u);
+    double total = 0;
+    for (double p : loads) total += p;
+    // Every wheel together carries the train's weight (round-off: 1e-9 relative).
+    EXPECT_NEAR(total, 8 * v.totalMass() * tv::kStandardGravity, 1e-9 * total);
+}
