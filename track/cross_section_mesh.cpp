@@ -14,14 +14,17 @@ namespace {
 struct Band {
     double zTop, zBottom, halfTop, halfBottom;
     int layer;
+    double core; ///< columns with |y| ≤ core stay vertical
 };
 
 // Lateral position at height z of the column that starts at yTop on the band's top: inner
-// columns (|y| ≤ half the top half-width) stay vertical, outer ones fan out to the slope.
+// columns (under the sleepers) stay vertical, the outer ones fan out to the slope. Keeping
+// the core no wider than the sleeper spreads the fan over as many columns as possible, which
+// keeps the far elements at the toe of the slope from growing too wide.
 double mappedY(const Band& b, double yTop, double z) {
     const double t = (b.zTop - z) / (b.zTop - b.zBottom);
     const double half = b.halfTop + (b.halfBottom - b.halfTop) * t;
-    const double core = 0.5 * b.halfTop;
+    const double core = b.core;
     const double a = std::fabs(yTop);
     if (a <= core || b.halfBottom == b.halfTop) return yTop;
     return std::copysign(core + (a - core) * (half - core) / (b.halfTop - core), yTop);
@@ -83,7 +86,7 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
     for (size_t k = 0; k < d.layers.size(); ++k) {
         const Layer& l = d.layers[k];
         Band band{zTop, zTop - l.thickness, 0.5 * l.topWidth, 0.5 * l.bottomWidth(),
-                  static_cast<int>(k)};
+                  static_cast<int>(k), std::min(0.5 * d.sleeper.length, 0.45 * l.topWidth)};
         if (k > 0) {
             // Inherit the band above's bottom row and add shoulder columns out to this top edge.
             columns = bottomColumns;
@@ -129,7 +132,7 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
     // Foundation: vertical columns, out to its full width.
     {
         const double half = 0.5 * d.foundation.width;
-        Band band{zTop, zTop - d.foundation.thickness, half, half, kFoundation};
+        Band band{zTop, zTop - d.foundation.thickness, half, half, kFoundation, half};
         columns = bottomColumns;
         topIds = bottomIds;
         if (half > columns.back() + 1e-9) {

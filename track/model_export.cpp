@@ -28,7 +28,8 @@ std::string upper(std::string s) {
 } // namespace
 
 void writeVtk(const std::string& path, const TrackMesh& mesh, const TrackDescription& track,
-              const DofMap& dofs, const Eigen::VectorXd& u) {
+              const DofMap& dofs, const VtkFields& vtkFields) {
+    const Eigen::VectorXd& u = vtkFields.displacement;
     // Write to a temporary name, then rename: nothing half-written is left under `path`.
     const std::string tmp = path + ".tmp";
     {
@@ -84,12 +85,30 @@ void writeVtk(const std::string& path, const TrackMesh& mesh, const TrackDescrip
             out << "</DataArray>\n";
         }
         out << "</CellData>\n";
-        if (fields) {
-            out << "<PointData Vectors=\"displacement\">\n<DataArray type=\"Float64\" "
-                   "Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-            for (size_t n = 0; n < mesh.nodes.size(); ++n)
-                out << nodeU(int(n), 0) << ' ' << nodeU(int(n), 1) << ' ' << nodeU(int(n), 2) << '\n';
-            out << "</DataArray>\n</PointData>\n";
+        const Eigen::MatrixXd& modes = vtkFields.modes;
+        const bool withModes = modes.cols() > 0 && modes.rows() == dofs.count;
+        if (fields || withModes) {
+            out << "<PointData" << (fields ? " Vectors=\"displacement\"" : "") << ">\n";
+            auto vectorArray = [&](const std::string& name, auto value) {
+                out << "<DataArray type=\"Float64\" Name=\"" << name
+                    << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+                for (size_t n = 0; n < mesh.nodes.size(); ++n)
+                    out << value(int(n), 0) << ' ' << value(int(n), 1) << ' ' << value(int(n), 2) << '\n';
+                out << "</DataArray>\n";
+            };
+            if (fields) vectorArray("displacement", nodeU);
+            if (withModes) {
+                for (Eigen::Index m = 0; m < modes.cols(); ++m) {
+                    char name[64];
+                    const double f = m < vtkFields.modeFrequenciesHz.size() ? vtkFields.modeFrequenciesHz[m] : 0.0;
+                    std::snprintf(name, sizeof name, "mode_%ld_%.3fHz", static_cast<long>(m + 1), f);
+                    vectorArray(name, [&](int n, int c) {
+                        const int d = dofs.nodeDofs[n][c];
+                        return d < 0 ? 0.0 : modes(d, m);
+                    });
+                }
+            }
+            out << "</PointData>\n";
         }
         out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
         if (!out) throw std::runtime_error("error writing " + tmp);

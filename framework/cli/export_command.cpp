@@ -1,11 +1,13 @@
 // `trackbed export FILE --format vtk|inp [--wheel-load X_M:KN …] --out PATH`: the track's
 // mesh for ParaView (.vtu: layer ids and, when wheel loads are given, the static
-// displacement and element-centre stresses) or as Abaqus-format input that CalculiX runs as
+// displacement and element-centre stresses; with --modes N the N lowest mode shapes) or as
+// Abaqus-format input that CalculiX runs as
 // is (with a static step: the given wheel loads, by default one 30 t axle at mid-length).
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
 #include "track/assembly.h"
+#include "track/eigen_solver.h"
 #include "track/embankment_mesher.h"
 #include "track/model_export.h"
 #include "track/static_response.h"
@@ -25,6 +27,7 @@ namespace {
 struct ExportOptions {
     std::string file, format, out;
     std::vector<std::string> wheelLoads;
+    int modes = 0;
 };
 
 void runExport(const ExportOptions& o) {
@@ -47,12 +50,17 @@ void runExport(const ExportOptions& o) {
         writeAbaqusInput(o.out, mesh, track, loads);
     } else {
         const DofMap dofs = numberDofs(mesh);
-        Eigen::VectorXd u;
-        if (!loads.empty()) {
+        VtkFields fields;
+        if (!loads.empty() || o.modes > 0) {
             const FullModel model = assembleFullModel(mesh, track, {});
-            u = solveStatic(model, wheelLoadVector(model, loads));
+            if (!loads.empty()) fields.displacement = solveStatic(model, wheelLoadVector(model, loads));
+            if (o.modes > 0) {
+                EigenPairs pairs = lowestEigenpairs(model.stiffness, model.mass, o.modes);
+                fields.modeFrequenciesHz = pairs.frequenciesHz();
+                fields.modes = std::move(pairs.vectors);
+            }
         }
-        writeVtk(o.out, mesh, track, dofs, u);
+        writeVtk(o.out, mesh, track, dofs, fields);
     }
     std::printf("wrote %s (%zu nodes, %zu hexahedra)\n", o.out.c_str(), mesh.nodes.size(),
                 mesh.hexahedra.size());
@@ -67,6 +75,8 @@ void addExportCommand(CLI::App& app) {
         ->required()
         ->check(CLI::IsMember({"vtk", "inp"}));
     cmd->add_option("--wheel-load", opt->wheelLoads, "X_M:KN on each rail (repeatable)");
+    cmd->add_option("--modes", opt->modes, "vtk: also the N lowest mode shapes of the full model")
+        ->check(CLI::Range(0, 200));
     cmd->add_option("--out", opt->out, "output path")->required();
     cmd->callback([opt] { runExport(*opt); });
 }

@@ -1,6 +1,6 @@
 // The Abaqus-format export of a small track, run by CalculiX (ccx), against trackbed's own
 // static solution for the same wheel loads: σzz at the centres of hexahedra under the
-// centreline and under a rail, from the bedding surface down to the foundation. At an
+// centreline and under a rail, from the ballast down to the foundation. At an
 // element's centre trackbed's B-matrix stress equals the mean of CalculiX's eight Gauss-point
 // values for a box-shaped element, so the two are comparable element by element.
 #include "track/assembly.h"
@@ -63,7 +63,7 @@ TEST(CalculixComparison, StaticStressAtProbesMatchesCcx) {
     std::vector<int> elements;
     std::vector<ProbePoint> probes;
     for (double y : {0.05, track.rail.lateralPosition + 0.05})
-        for (double depth : {0.05, 0.4, 1.0, 2.0, 4.0, 7.0, 10.0}) {
+        for (double depth : {-0.1, 0.05, 0.4, 1.0, 2.0, 4.0, 7.0, 10.0}) {
             const ProbeLocation loc = locatePoint(mesh, {x + 0.05, y, -depth});
             ASSERT_EQ(loc.elements.size(), 1u);
             const int e = loc.elements[0];
