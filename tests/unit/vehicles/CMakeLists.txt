@@ -9,3 +9,7 @@ trackbed_add_gtest(test_vehicles_cli LABEL unit SOURCES test_describe_vehicle_cl
   LIBRARIES trackbed_vehicles)
 add_dependencies(test_vehicles_cli trackbed)
 target_compile_definitions(test_vehicles_cli PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")
+# Simbody code compiled as Debian's Simbody was (see vehicles/CMakeLists.txt).
+foreach(t test_vehicles_description test_vehicles_train test_vehicles_frequencies test_vehicles_cli)
+  target_compile_options(${t} PRIVATE -UNDEBUG)
+endforeach()
