@@ -12,12 +12,12 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
     int exitCode;
     std::string output;
 };
 
-Run run(const std::string& args) {
+CliRun run(const std::string& args) {
     const std::string cmd = std::string(TRACKBED_CLI) + " " + args + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     std::string out;
@@ -32,7 +32,7 @@ std::string vehicleFile(const char* name) { return std::string(TRACKBED_SOURCE_D
 } // namespace
 
 TEST(DescribeVehicleCli, JsonForEightCarsOfThe30tWagon) {
-    const Run r = run("describe vehicle " + vehicleFile("wagon-30t.urdf") + " --cars 8 --json");
+    const CliRun r = run("describe vehicle " + vehicleFile("wagon-30t.urdf") + " --cars 8 --json");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const auto j = nlohmann::json::parse(r.output);
     EXPECT_EQ(j["dof"], 304);
@@ -60,7 +60,7 @@ TEST(DescribeVehicleCli, BrokenDescriptionsExitWithCode2) {
     for (const auto& [name, text] : broken) {
         const auto path = (dir / (name + ".urdf")).string();
         std::ofstream(path) << text;
-        const Run r = run("describe vehicle " + path);
+        const CliRun r = run("describe vehicle " + path);
         EXPECT_EQ(r.exitCode, 2) << name << ": " << r.output;
         EXPECT_NE(r.output.find(name + ".urdf"), std::string::npos) << r.output;
     }

@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace tv = trackbed::vehicles;
 
@@ -69,6 +70,10 @@ TEST(NaturalFrequencies, LinearisedModelMatchesTwoStageClosedFormsWithin2Percent
         tv::TrainOptions options;
         const ClosedForm expected = closedForm(v, options.standInStiffness);
         const auto f = tv::calcNaturalFrequencies(v, options);
+        std::printf("%s: Simbody / closed form (Hz): car bounce %.4f / %.4f, car pitch %.4f / %.4f, "
+                    "bogie bounce %.3f / %.3f, bogie pitch %.3f / %.3f\n", v.name.c_str(), f.carBodyBounce,
+                    expected.carBounce, f.carBodyPitch, expected.carPitch, f.bogieBounce, expected.bogieBounce,
+                    f.bogiePitch, expected.bogiePitch);
         EXPECT_NEAR(f.carBodyBounce, expected.carBounce, 0.02 * expected.carBounce) << file;
         EXPECT_NEAR(f.carBodyPitch, expected.carPitch, 0.02 * expected.carPitch) << file;
         EXPECT_NEAR(f.bogieBounce, expected.bogieBounce, 0.02 * expected.bogieBounce) << file;
@@ -118,5 +123,6 @@ TEST(NaturalFrequencies, FreeVibrationOfTheCarBodyBouncesAtTheClosedFormFrequenc
     }
     ASSERT_GE(crossings.size(), 17u);
     const double period = 2 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    std::printf("free vibration: car body bounce %.4f Hz (closed form %.4f Hz)\n", 1 / period, expected.carBounce);
     EXPECT_NEAR(1 / period, expected.carBounce, 0.02 * expected.carBounce);
 }
