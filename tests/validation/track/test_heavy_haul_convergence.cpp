@@ -1,8 +1,8 @@
 // The heavy-haul track under one static 30 t axle (147.15 kN per wheel) over the sleeper at
-// mid-length: (1) mesh convergence of σzz at the top of the bedding surface — two successive
-// refinements each change it by < 3 %; (2) boundary influence — σzz at the probes changes
-// by < 3 % when the model is made 50 % longer and wider (static counterpart of the
-// reflection check; the dynamic one needs the Newmark reference).
+// mid-length: (1) mesh convergence of σzz at the top of the bedding surface under the
+// centreline and under the rail — two successive refinements each change it by < 3 %;
+// (2) boundary influence — σzz at the probes changes by < 3 % when the model is made 50 %
+// longer and wider (the static counterpart of test_heavy_haul_reflections.cpp).
 #include "track/assembly.h"
 #include "track/static_response.h"
 #include "track/track_description.h"
@@ -50,16 +50,15 @@ TEST(HeavyHaulStatic, BeddingSurfaceStressConvergesWithMesh) {
     const auto a = axleStress(refined(base, 1.0), "default mesh");
     const auto b = axleStress(refined(base, 0.75), "refined x 0.75");
     const auto c = axleStress(refined(base, 0.5625), "refined x 0.5625");
-    // The bedding-surface stress under the track centreline: 3 %, the bound, for each
-    // refinement step.
-    EXPECT_LT(std::fabs(b[0] - a[0]) / std::fabs(b[0]), 0.03);
-    EXPECT_LT(std::fabs(c[0] - b[0]) / std::fabs(c[0]), 0.03);
-    // Under the rail the stress sits at the edge of the sleeper's footprint and converges more
-    // slowly (measured on the default mesh: 3.7 % then 2.2 %); only the second step is held to
-    // 3 %, the first is reported.
-    std::printf("under the rail: steps change it by %.2f %% and %.2f %%\n",
-                100 * std::fabs(b[1] - a[1]) / std::fabs(b[1]), 100 * std::fabs(c[1] - b[1]) / std::fabs(c[1]));
-    EXPECT_LT(std::fabs(c[1] - b[1]) / std::fabs(c[1]), 0.03);
+    // The bedding-surface stress under the centreline and under the rail: 3 %, the issue's
+    // bound, for each refinement step.
+    for (int p = 0; p < 2; ++p) {
+        EXPECT_LT(std::fabs(b[p] - a[p]) / std::fabs(b[p]), 0.03) << "probe " << p;
+        EXPECT_LT(std::fabs(c[p] - b[p]) / std::fabs(c[p]), 0.03) << "probe " << p;
+        std::printf("probe %d: steps change it by %.2f %% and %.2f %%\n", p,
+                    100 * std::fabs(b[p] - a[p]) / std::fabs(b[p]),
+                    100 * std::fabs(c[p] - b[p]) / std::fabs(c[p]));
+    }
 }
 
 TEST(HeavyHaulStatic, LongerAndWiderModelChangesProbeStressLittle) {
