@@ -51,12 +51,12 @@ void runDescribe(const std::string& file, bool json) {
         {"model_length_m", track.modelLength},
         {"sleepers", track.sleeperCount()},
         {"nodes", mesh.nodes.size()},
-        {"elements",
+        {"elements", mesh.hexahedra.size() + beams + mesh.fasteners.size()},
+        {"element_counts",
          {{"hexahedra", mesh.hexahedra.size()},
           {"sleeper_hexahedra", mesh.elementSets.count("sleeper") ? mesh.elementSets.at("sleeper").size() : 0},
           {"rail_beams", beams},
-          {"fasteners", mesh.fasteners.size()},
-          {"total", mesh.hexahedra.size() + beams + mesh.fasteners.size()}}},
+          {"fasteners", mesh.fasteners.size()}}},
         {"dof", dofs.count},
         {"reduced_dof", nullptr},
         {"layers", layers},
@@ -83,7 +83,7 @@ void runDescribe(const std::string& file, bool json) {
                     l["density_kg_m3"].get<double>(), l["elements"].get<size_t>());
     std::printf("nodes %zu, hexahedra %zu (sleepers %zu), rail beams %zu, fasteners %zu\n",
                 mesh.nodes.size(), mesh.hexahedra.size(),
-                out["elements"]["sleeper_hexahedra"].get<size_t>(), beams, mesh.fasteners.size());
+                out["element_counts"]["sleeper_hexahedra"].get<size_t>(), beams, mesh.fasteners.size());
     std::printf("free DOF %d (base fixed: %zu nodes); reduced DOF: not built\n", dofs.count,
                 mesh.baseNodes.size());
     std::printf("mesh quality: min scaled Jacobian %.3f, max aspect ratio %.1f\n",
