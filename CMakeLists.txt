@@ -11,6 +11,15 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Debian's Simbody 3.7 is built without NDEBUG, and SimTKcommon/internal/StateImpl.h changes
+# the layout of its cache entries with NDEBUG: a translation unit that includes Simbody with
+# NDEBUG defined corrupts the State (realizeTopology crashes). So NDEBUG stays undefined in
+# every configuration, and EIGEN_NO_DEBUG keeps Eigen's own checks out of optimised builds.
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -48,3 +57,5 @@ endif()
 if(TRACKBED_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(TrackbedInstall)

@@ -32,7 +32,6 @@ struct CaseSpec {
     std::string id;               ///< unique, file-name safe: the case folder's name
     std::string vehicleFile;      ///< URDF with rail tags
     int cars = 8;
-    double couplerGap = 0.0;      ///< m between car ends (0: car length includes couplers)
     double speedKmh = 0.0;
     double axleLoadT = 0.0;       ///< for reports (the vehicle file defines the real load)
     std::string trackFile;        ///< track description (TOML)

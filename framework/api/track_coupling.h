@@ -40,15 +40,25 @@ struct CouplingSample {
 class TrackCoupling {
 public:
     virtual ~TrackCoupling() = default;
-    /// Adds the track model, contact and their forces to the system (before realizeTopology).
+    /// Loads (or builds and caches) the track model and the irregularity; after this the
+    /// track range is known, so the run loop can place the train.
+    virtual void prepare(const CouplingSetup& setup) = 0;
+    /// Adds the contact and track forces to the system (before realizeTopology). The wheels
+    /// will run over track x in [runStart, runEnd] (the irregularity must cover it).
     virtual void build(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
-                       const vehicles::TrainModel& train, const CouplingSetup& setup) = 0;
+                       const vehicles::TrainModel& train, double runStart, double runEnd) = 0;
     /// Sets the track states and shifts the vehicle to static equilibrium (after realizeTopology).
     virtual void initialize(SimTK::State& state) const = 0;
     /// Reads probes and forces (realizes the state to Acceleration as needed).
     virtual void sample(const SimTK::State& state, CouplingSample& out) const = 0;
     /// Throws NumericalError if the state shows trouble (NaN, lost contact too long, derailment).
     virtual void check(const SimTK::State& state) const = 0;
+    /// Static response at the probes to vertical wheel loads (N, downward positive) on the
+    /// given rails (0 left, 1 right) at track positions x (m): σzz (Pa, compression
+    /// positive) and uz (m). Used by the quasi-static shortcut for the slowest runs.
+    virtual void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
+                                     const std::vector<double>& load, std::vector<double>& sigmaZZ,
+                                     std::vector<double>& uz) const = 0;
     /// Probe descriptions after placement (x resolved), and a hash of the track model used.
     virtual std::vector<ProbeSpec> probes() const = 0;
     virtual std::string trackModelHash() const = 0;

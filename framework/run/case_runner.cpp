@@ -1,0 +1,300 @@
+#include "framework/run/case_runner.h"
+
+#include "common/input_error.h"
+#include "framework/api/track_coupling.h"
+#include "framework/plugin/registry.h"
+#include "framework/run/case_output.h"
+#include "vehicles/consist.h"
+#include "vehicles/static_loads.h"
+#include "vehicles/train_model.h"
+#include "vehicles/vehicle_description.h"
+
+#include <Simbody.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace trackbed {
+
+namespace {
+
+constexpr double kmhToMs = 1.0 / 3.6;
+
+struct ProbeMaxima {
+    std::vector<double> sigma, sigmaTime, az, azTime, uz;
+};
+
+void updateMaxima(ProbeMaxima& m, const std::vector<double>& sigma, const std::vector<double>& az,
+                  const std::vector<double>& uz, double t) {
+    for (size_t p = 0; p < sigma.size(); ++p) {
+        if (sigma[p] > m.sigma[p]) {
+            m.sigma[p] = sigma[p];
+            m.sigmaTime[p] = t;
+        }
+        if (!az.empty() && std::abs(az[p]) > m.az[p]) {
+            m.az[p] = std::abs(az[p]);
+            m.azTime[p] = t;
+        }
+        m.uz[p] = std::max(m.uz[p], -uz[p]);
+    }
+}
+
+nlohmann::json summaryJson(const CaseSpec& spec, const std::vector<ProbeSpec>& probes,
+                           const ProbeMaxima& m, const std::string& hash, double wall,
+                           double simulated, long steps, const std::string& method) {
+    nlohmann::json j;
+    j["id"] = spec.id;
+    j["axle_load_t"] = spec.axleLoadT;
+    j["speed_kmh"] = spec.speedKmh;
+    j["cars"] = spec.cars;
+    j["vehicle"] = spec.vehicleFile;
+    j["track"] = spec.trackFile;
+    j["method"] = method;
+    nlohmann::json irr;
+    irr["enabled"] = spec.irregularity.enabled;
+    if (spec.irregularity.enabled) {
+        irr["fra_class"] = spec.irregularity.fraClass;
+        irr["sato_A"] = spec.irregularity.satoA;
+        irr["lambda_min_m"] = spec.irregularity.lambdaMin;
+        irr["lambda_max_m"] = spec.irregularity.lambdaMax;
+        irr["lambda_switch_m"] = spec.irregularity.lambdaSwitch;
+        irr["seed"] = spec.irregularity.seed;
+    }
+    j["irregularity"] = irr;
+    for (const auto& t : spec.tags) j["tags"][t.first] = t.second;
+    nlohmann::json list = nlohmann::json::array();
+    for (size_t p = 0; p < probes.size(); ++p) {
+        nlohmann::json e;
+        e["depth_m"] = probes[p].depth;
+        e["lateral_m"] = probes[p].lateral;
+        e["x_m"] = probes[p].x;
+        e["label"] = probes[p].label;
+        e["max_sigma_zz_kPa"] = m.sigma[p] / 1e3;
+        e["time_of_max_sigma_s"] = m.sigmaTime[p];
+        e["max_az_m_s2"] = m.az[p];
+        e["time_of_max_az_s"] = m.azTime[p];
+        e["max_settlement_mm"] = m.uz[p] * 1e3;
+        list.push_back(e);
+    }
+    j["probes"] = list;
+    j["track_model_hash"] = hash;
+    j["wall_time_s"] = wall;
+    j["simulated_time_s"] = simulated;
+    j["steps"] = steps;
+    j["version"] = TRACKBED_VERSION;
+    return j;
+}
+
+/// A static wheel load of the train: its rail, its distance behind the front wheelset and
+/// its load (N, downward on the rail).
+struct StaticWheel {
+    int rail = 0;
+    double distanceBehindFront = 0.0;
+    double load = 0.0;
+};
+
+std::vector<StaticWheel> staticWheels(const vehicles::Consist& consist) {
+    std::vector<StaticWheel> out;
+    const std::vector<double> centres = consist.carCentreOffsets();
+    std::vector<std::pair<double, StaticWheel>> all; // (x relative to car 0 centre, wheel)
+    for (size_t c = 0; c < consist.cars.size(); ++c) {
+        const vehicles::VehicleDescription& v = *consist.cars[c].vehicle;
+        const vehicles::StaticLoads loads = vehicles::calcStaticLoads(v);
+        for (int i = 0; i < 4; ++i) {
+            const double x = centres[c] + v.bodies[v.wheelsets[i].body].designPosition[0];
+            for (int side = 0; side < 2; ++side)
+                all.push_back({x, StaticWheel{side, 0.0, loads.wheelLoad[i][side]}});
+        }
+    }
+    double front = -1e300;
+    for (const auto& a : all) front = std::max(front, a.first);
+    for (auto& a : all) {
+        a.second.distanceBehindFront = front - a.first;
+        out.push_back(a.second);
+    }
+    return out;
+}
+
+double wheelbaseSpan(const std::vector<StaticWheel>& wheels) {
+    double span = 0.0;
+    for (const auto& w : wheels) span = std::max(span, w.distanceBehindFront);
+    return span;
+}
+
+std::vector<std::string> probeHeader(const std::vector<ProbeSpec>& probes) {
+    std::vector<std::string> h{"time_s"};
+    for (size_t p = 0; p < probes.size(); ++p) {
+        std::ostringstream base;
+        base << "d" << probes[p].depth << "_y" << probes[p].lateral;
+        h.push_back(base.str() + "_sigma_zz_kPa");
+        h.push_back(base.str() + "_az_m_s2");
+        h.push_back(base.str() + "_uz_mm");
+    }
+    return h;
+}
+
+} // namespace
+
+CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& registry,
+                   const ProgressCallback& progress) {
+    CaseResult result;
+    result.spec = spec;
+    const auto wallStart = std::chrono::steady_clock::now();
+    try {
+        CaseOutput output(settings.outDir, spec.id);
+        result.folder = output.finalDir();
+
+        // 1. The train.
+        const vehicles::VehicleDescription car = vehicles::loadVehicle(spec.vehicleFile);
+        const vehicles::Consist consist = vehicles::uniformConsist(car, spec.cars);
+        const std::vector<StaticWheel> wheels = staticWheels(consist);
+        const double speed = spec.speedKmh * kmhToMs;
+
+        // 2. The track model (its range decides where the train starts).
+        std::unique_ptr<TrackCoupling> coupling = registry.makeTrackCoupling(settings.couplingName);
+        CouplingSetup setup;
+        setup.trackFile = spec.trackFile;
+        setup.cacheDir = settings.cacheDir;
+        setup.irregularity = spec.irregularity;
+        setup.probes = spec.probes;
+        setup.speed = speed;
+        coupling->prepare(setup);
+        const std::vector<ProbeSpec> probes = coupling->probes();
+        double probeXMax = coupling->trackStart();
+        for (const auto& p : probes) probeXMax = std::max(probeXMax, p.x);
+
+        const double trainLength = wheelbaseSpan(wheels); // first to last wheelset (m)
+        const double x0 = coupling->trackStart() - settings.leadDistance; // front wheelset at t=0
+        const double lastEnd = probeXMax + settings.trailDistance;       // last wheelset at t=T
+        const double travel = lastEnd + trainLength - x0;
+        const double runStart = x0 - trainLength - 1.0;
+        const double runEnd = lastEnd + trainLength + 1.0;
+
+        ProbeMaxima maxima;
+        maxima.sigma.assign(probes.size(), -1e300);
+        maxima.sigmaTime.assign(probes.size(), 0.0);
+        maxima.az.assign(probes.size(), 0.0);
+        maxima.azTime.assign(probes.size(), 0.0);
+        maxima.uz.assign(probes.size(), -1e300);
+        long steps = 0;
+        double simulated = 0.0;
+        std::string method;
+
+        CsvWriter histories(output.path("histories.csv"), probeHeader(probes));
+
+        if (spec.quasiStatic) {
+            // 3a. Quasi-static: the train's static wheel loads moved along in steps of 0.05 m.
+            method = "quasi-static (static wheel loads moved in 0.05 m steps)";
+            const double dx = 0.05;
+            const long positions = static_cast<long>(std::ceil(travel / dx));
+            std::vector<int> rail;
+            std::vector<double> x, load, sigma, uz;
+            for (long k = 0; k <= positions; ++k) {
+                const double front = x0 + k * dx;
+                rail.clear();
+                x.clear();
+                load.clear();
+                for (const auto& w : wheels) {
+                    rail.push_back(w.rail);
+                    x.push_back(front - w.distanceBehindFront);
+                    load.push_back(w.load);
+                }
+                coupling->staticProbeResponse(rail, x, load, sigma, uz);
+                const double t = speed > 0 ? (front - x0) / speed : static_cast<double>(k);
+                updateMaxima(maxima, sigma, {}, uz, t);
+                std::vector<double> row{t};
+                for (size_t p = 0; p < probes.size(); ++p) {
+                    row.push_back(sigma[p] / 1e3);
+                    row.push_back(0.0);
+                    row.push_back(uz[p] * 1e3);
+                }
+                histories.row(row);
+                if (progress && k % 200 == 0) progress(double(k) / positions, t);
+            }
+            simulated = speed > 0 ? travel / speed : 0.0;
+            steps = positions + 1;
+        } else {
+            // 3b. Coupled dynamics in Simbody.
+            if (!(speed > 0)) {
+                throw InputError(InputLocation{"case " + spec.id, 0, "speed_kmh"},
+                                 formatValue(spec.speedKmh), "a positive speed for a dynamic run");
+            }
+            SimTK::MultibodySystem system;
+            SimTK::SimbodyMatterSubsystem matter(system);
+            SimTK::GeneralForceSubsystem forces(system);
+            // buildTrain adds gravity (−z, vehicles::kStandardGravity).
+            vehicles::TrainOptions options;
+            options.speed = speed;
+            options.frontAxleX0 = x0;
+            options.standInSupport = false;
+            const vehicles::TrainModel train =
+                vehicles::buildTrain(system, matter, forces, consist, options);
+            coupling->build(system, forces, train, runStart, runEnd);
+            system.realizeTopology();
+            SimTK::State state = system.getDefaultState();
+            coupling->initialize(state);
+
+            const double duration = travel / speed;
+            const double dt = spec.timeStep > 0 ? spec.timeStep : 1e-4;
+            SimTK::RungeKutta3Integrator integ(system);
+            integ.setFixedStepSize(dt);
+            integ.setAllowInterpolation(false);
+            integ.initialize(state);
+            method = "coupled dynamics, RungeKutta3 fixed step " + formatValue(dt) + " s";
+
+            CsvWriter wheelCsv(output.path("wheel_loads.csv"), [&] {
+                std::vector<std::string> h{"time_s"};
+                for (size_t i = 0; i < train.wheelsets.size(); ++i) {
+                    h.push_back("ws" + std::to_string(i + 1) + "_left_kN");
+                    h.push_back("ws" + std::to_string(i + 1) + "_right_kN");
+                }
+                return h;
+            }());
+            const double outDt = 1.0 / spec.outputRateHz;
+            const long samples = static_cast<long>(std::ceil(duration / outDt));
+            CouplingSample sample;
+            for (long k = 1; k <= samples; ++k) {
+                const double t = std::min(k * outDt, duration);
+                integ.stepTo(t);
+                const SimTK::State& s = integ.getState();
+                coupling->check(s);
+                coupling->sample(s, sample);
+                updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
+                std::vector<double> row{t};
+                for (size_t p = 0; p < probes.size(); ++p) {
+                    row.push_back(sample.probeSigmaZZ[p] / 1e3);
+                    row.push_back(sample.probeAz[p]);
+                    row.push_back(sample.probeUz[p] * 1e3);
+                }
+                histories.row(row);
+                std::vector<double> wrow{t};
+                for (double f : sample.wheelLoads) wrow.push_back(f / 1e3);
+                wheelCsv.row(wrow);
+                if (progress && k % 50 == 0) progress(double(k) / samples, t);
+            }
+            simulated = duration;
+            steps = integ.getNumStepsTaken();
+            wheelCsv.close();
+        }
+
+        histories.close();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        const nlohmann::json summary = summaryJson(spec, probes, maxima, coupling->trackModelHash(),
+                                                   wall, simulated, steps, method);
+        result.summaryJson = summary.dump(2);
+        output.writeText("summary.json", result.summaryJson + "\n");
+        output.commit();
+        result.ok = true;
+        if (progress) progress(1.0, simulated);
+    } catch (const std::exception& e) {
+        result.ok = false;
+        result.error = e.what();
+    }
+    return result;
+}
+
+} // namespace trackbed

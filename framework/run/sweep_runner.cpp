@@ -1,0 +1,169 @@
+#include "framework/run/sweep_runner.h"
+
+#include "common/input_error.h"
+#include "framework/api/track_coupling.h"
+#include "framework/plugin/registry.h"
+#include "framework/run/case_output.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace trackbed {
+
+namespace {
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string formatDuration(double seconds) {
+    char buf[32];
+    if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+    else if (seconds < 5400) std::snprintf(buf, sizeof buf, "%.1f min", seconds / 60);
+    else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+    return buf;
+}
+
+} // namespace
+
+int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
+             Registry& registry) {
+    const std::vector<CaseSpec> cases = scenario.cases(params);
+    fs::create_directories(options.run.outDir);
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(options.run.outDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.size() > 8 && name.substr(name.size() - 8) == ".partial") fs::remove_all(entry.path(), ec);
+    }
+
+    std::vector<CaseResult> results(cases.size());
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < cases.size(); ++i) {
+        if (CaseOutput::isFinished(options.run.outDir, cases[i].id)) {
+            results[i].spec = cases[i];
+            results[i].ok = true;
+            results[i].folder = (fs::path(options.run.outDir) / cases[i].id).string();
+            results[i].summaryJson = readFile(results[i].folder + "/summary.json");
+        } else {
+            todo.push_back(i);
+        }
+    }
+    if (!options.quiet) {
+        std::fprintf(stderr, "%zu cases, %zu finished earlier, %zu to run\n", cases.size(),
+                     cases.size() - todo.size(), todo.size());
+    }
+
+    // Build (or load) each distinct track model once, serially, so parallel cases only read
+    // the cache.
+    std::set<std::string> prepared;
+    for (size_t i : todo) {
+        std::ostringstream key;
+        key << cases[i].trackFile;
+        for (const auto& p : cases[i].probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
+        if (!prepared.insert(key.str()).second) continue;
+        try {
+            CouplingSetup setup;
+            setup.trackFile = cases[i].trackFile;
+            setup.cacheDir = options.run.cacheDir;
+            setup.probes = cases[i].probes;
+            if (!options.quiet) std::fprintf(stderr, "preparing track model for %s\n", cases[i].trackFile.c_str());
+            registry.makeTrackCoupling(options.run.couplingName)->prepare(setup);
+        } catch (const InputError&) {
+            throw; // bad input stops the sweep before any case runs (exit 2)
+        } catch (const std::exception&) {
+            // A numerical fault: each case reports it with its own context.
+        }
+    }
+
+    int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<size_t>(1, todo.size()))));
+    std::atomic<size_t> next{0};
+    std::atomic<int> done{0};
+    std::mutex printMutex;
+    const auto sweepStart = std::chrono::steady_clock::now();
+    auto worker = [&] {
+        for (;;) {
+            const size_t k = next.fetch_add(1);
+            if (k >= todo.size()) return;
+            const size_t i = todo[k];
+            const auto caseStart = std::chrono::steady_clock::now();
+            auto lastPrint = caseStart;
+            ProgressCallback progress = [&](double fraction, double simTime) {
+                if (options.quiet) return;
+                const auto now = std::chrono::steady_clock::now();
+                if (fraction < 1.0 && now - lastPrint < std::chrono::seconds(5)) return;
+                lastPrint = now;
+                const double elapsed = std::chrono::duration<double>(now - caseStart).count();
+                const double caseEta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+                const double sweepElapsed = std::chrono::duration<double>(now - sweepStart).count();
+                const double finished = done.load() + fraction;
+                const double sweepEta =
+                    finished > 0 ? sweepElapsed * (todo.size() - finished) / finished / 1.0 : 0;
+                std::lock_guard<std::mutex> lock(printMutex);
+                std::fprintf(stderr, "[%zu/%zu] %s: %3.0f%%  t = %.2f s  ETA case %s, sweep %s\n",
+                             k + 1, todo.size(), cases[i].id.c_str(), 100 * fraction, simTime,
+                             formatDuration(caseEta).c_str(), formatDuration(sweepEta).c_str());
+            };
+            results[i] = runCase(cases[i], options.run, registry, progress);
+            done.fetch_add(1);
+            std::lock_guard<std::mutex> lock(printMutex);
+            if (!results[i].ok) {
+                std::fprintf(stderr, "[%zu/%zu] %s FAILED: %s\n", k + 1, todo.size(),
+                             cases[i].id.c_str(), results[i].error.c_str());
+            } else if (!options.quiet) {
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
+                std::fprintf(stderr, "[%zu/%zu] %s done in %s\n", k + 1, todo.size(),
+                             cases[i].id.c_str(), formatDuration(wall).c_str());
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+
+    // The sweep summary: one entry per case, failed ones with their message.
+    nlohmann::json summary;
+    summary["scenario"] = options.scenarioName;
+    summary["version"] = TRACKBED_VERSION;
+    for (const auto& kv : params.values()) summary["parameters"][kv.first] = kv.second;
+    nlohmann::json list = nlohmann::json::array();
+    int failed = 0;
+    for (const auto& r : results) {
+        nlohmann::json e;
+        if (r.ok) {
+            e = nlohmann::json::parse(r.summaryJson);
+            e["status"] = "ok";
+        } else {
+            ++failed;
+            e["id"] = r.spec.id;
+            e["axle_load_t"] = r.spec.axleLoadT;
+            e["speed_kmh"] = r.spec.speedKmh;
+            e["status"] = "failed";
+            e["error"] = r.error;
+        }
+        e.erase("wall_time_s"); // keeps the sweep summary identical between reruns
+        list.push_back(e);
+    }
+    summary["cases"] = list;
+    writeFileAtomically((fs::path(options.run.outDir) / "summary.json").string(), summary.dump(2) + "\n");
+    scenario.report(params, results, options.run.outDir);
+    return failed;
+}
+
+} // namespace trackbed

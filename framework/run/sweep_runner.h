@@ -1,0 +1,24 @@
+// runSweep: runs a scenario's cases, `jobs` at a time, skipping cases whose folder is already
+// finished; prints progress with an ETA per case and for the sweep; writes the sweep's
+// summary.json (atomically) and asks the scenario for its report.
+#pragma once
+
+#include "framework/api/scenario.h"
+#include "framework/run/case_runner.h"
+
+#include <string>
+
+namespace trackbed {
+
+struct SweepOptions {
+    RunSettings run;
+    int jobs = 0;          ///< 0: all cores
+    bool quiet = false;
+    std::string scenarioName;
+};
+
+/// Returns the number of failed cases.
+int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
+             Registry& registry);
+
+} // namespace trackbed

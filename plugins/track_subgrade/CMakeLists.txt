@@ -1,0 +1,15 @@
+# track_subgrade: the force plugin that embeds the reduced track–subgrade model and the
+# wheel–rail contact in Simbody. The logic is a static library (unit-tested directly);
+# the plugin module adds only the entry point.
+add_library(trackbed_track_subgrade_core STATIC
+  coupled_track.cpp
+  irregularity_source.cpp
+  reduced_model_source.cpp
+  track_subgrade_coupling.cpp
+  track_subgrade_force.cpp
+  wheel_load_solver.cpp)
+target_link_libraries(trackbed_track_subgrade_core PUBLIC trackbed_framework)
+target_compile_options(trackbed_track_subgrade_core PRIVATE -Wall -Wextra)
+
+trackbed_add_plugin(track_subgrade SOURCES track_subgrade_plugin.cpp
+  LIBRARIES trackbed_track_subgrade_core)

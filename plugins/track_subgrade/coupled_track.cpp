@@ -1,0 +1,82 @@
+#include "plugins/track_subgrade/coupled_track.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace trackbed::track_subgrade {
+
+double CoupledTrack::blendWeight(double x) const {
+    const double inside = std::min(x - sectionStart, sectionEnd - x);
+    if (inside <= 0.0) return 0.0;
+    if (inside >= blendLength) return 1.0;
+    const double t = inside / blendLength;
+    // Smoothstep 3t² − 2t³: C¹ at both ends of the ramp.
+    return t * t * (3.0 - 2.0 * t);
+}
+
+CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
+                                 double blendLength) {
+    CoupledTrack ct;
+    ct.reduced = reduced;
+    const track::ReducedModel& rm = *reduced;
+    const int n = rm.size();
+    const int nd = rm.dynamicCount;
+    const int nq = n - nd;
+    ct.dynamicCount = nd;
+    ct.blendLength = blendLength;
+    ct.omegaSquaredDynamic = rm.omegaSquared.head(nd);
+    ct.dampingDiagonal = rm.damping.diagonal();
+
+    int offset = 0;
+    for (int r = 0; r < 2; ++r) {
+        const auto& rail = rm.rails[r];
+        const int nodes = static_cast<int>(rail.x.size());
+        Eigen::MatrixXd rows(2 * nodes, n);
+        for (int k = 0; k < nodes; ++k) {
+            rows.row(2 * k) = rail.uzRows.row(k);
+            rows.row(2 * k + 1) = rail.thetaYRows.row(k);
+        }
+        ct.railNodeRowsDynamic[r] = rows.leftCols(nd);
+        Eigen::MatrixXd qs = rows.rightCols(nq);
+        for (int i = 0; i < nq; ++i) qs.col(i) /= std::sqrt(rm.omegaSquared[nd + i]);
+        ct.railNodeRowsQuasiStatic[r] = qs;
+        ct.railOffset[r] = offset;
+        offset += 2 * nodes;
+    }
+    // Quasi-static compliance R = U Λ⁻¹ Uᵀ over the rail-node DOFs of both rails.
+    Eigen::MatrixXd U(offset, nq);
+    U.topRows(ct.railNodeRowsQuasiStatic[0].rows()) = ct.railNodeRowsQuasiStatic[0];
+    U.bottomRows(ct.railNodeRowsQuasiStatic[1].rows()) = ct.railNodeRowsQuasiStatic[1];
+    ct.railNodeCompliance.noalias() = U * U.transpose();
+
+    ct.sectionStart = std::max(rm.railStart(0), rm.railStart(1));
+    ct.sectionEnd = std::min(rm.railEnd(0), rm.railEnd(1));
+
+    // Equivalent track from the FE track's static response to a unit load on the left rail at
+    // mid-length: stiffness 1/w, mass from the Rayleigh quotient of the static shape
+    // ψ = Λ⁻¹ r: ω² = Σ r²/ω² / Σ r²/ω⁴ (Rayleigh 1877; exact for a one-mode track).
+    const double xm = 0.5 * (ct.sectionStart + ct.sectionEnd);
+    Eigen::VectorXd row(n);
+    rm.railVerticalRow(0, xm, row.data());
+    double compliance = 0.0, massTerm = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double w2 = rm.omegaSquared[i];
+        compliance += row[i] * row[i] / w2;
+        massTerm += row[i] * row[i] / (w2 * w2);
+    }
+    assert(compliance > 0.0);
+    ct.equivalent.stiffness = 1.0 / compliance;
+    const double omega2 = compliance / massTerm;
+    ct.equivalent.mass = ct.equivalent.stiffness / omega2;
+    // Damping ratio of the dynamic coordinate nearest ω_eq (the track's own damping law).
+    int nearest = 0;
+    for (int i = 0; i < nd; ++i)
+        if (std::abs(rm.omegaSquared[i] - omega2) < std::abs(rm.omegaSquared[nearest] - omega2))
+            nearest = i;
+    const double rate = nd > 0 ? rm.damping(nearest, nearest) : 0.0; // 1/s: c/m of that mode
+    ct.equivalent.damping = rate * ct.equivalent.mass;
+    return ct;
+}
+
+} // namespace trackbed::track_subgrade

@@ -1,0 +1,59 @@
+// CoupledTrack: the read-only data the track–subgrade force element uses during a run,
+// prepared once per case from the reduced model (track/reduced_model.h).
+//
+// Frame: track frame (x along the track in the running direction, y left, z up); SI units.
+//
+// Wheels inside the FE section load the reduced model; wheels outside run on an
+// equivalent track: one mass–spring–damper under each wheel with the FE track's static
+// stiffness at mid-length and the Rayleigh-quotient mass of its static deflection shape.
+// Near each end of the FE section a blending weight s(x) (0 outside, 1 inside, a smooth
+// C¹ ramp over `blendLength`) shares each wheel's load between the two tracks, and the rail
+// height the wheel sees is the same weighted mean, so a wheel enters without a jump.
+#pragma once
+
+#include "track/reduced_model.h"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <functional>
+#include <memory>
+
+namespace trackbed::track_subgrade {
+
+struct EquivalentTrack {
+    double stiffness = 0.0; ///< N/m
+    double mass = 0.0;      ///< kg
+    double damping = 0.0;   ///< N·s/m
+};
+
+struct CoupledTrack {
+    std::shared_ptr<const track::ReducedModel> reduced;
+    int dynamicCount = 0;
+    /// Per rail: rows 2k and 2k+1 = uz and θy of rail node k over the dynamic coordinates.
+    std::array<Eigen::MatrixXd, 2> railNodeRowsDynamic;
+    /// Per rail: the same rows over the quasi-static coordinates, scaled by 1/ω.
+    std::array<Eigen::MatrixXd, 2> railNodeRowsQuasiStatic;
+    /// Quasi-static compliance between rail-node DOFs (uz, θy of both rails), m/N:
+    /// index of (rail r, node k, component c) is offset[r] + 2k + c.
+    Eigen::MatrixXd railNodeCompliance;
+    std::array<int, 2> railOffset{0, 0};
+    Eigen::VectorXd omegaSquaredDynamic;
+    Eigen::VectorXd dampingDiagonal; ///< used when the reduced damping is diagonal
+    EquivalentTrack equivalent;
+    double sectionStart = 0.0, sectionEnd = 0.0, blendLength = 3.0;
+
+    /// Blending weight s(x) and its value range [0, 1].
+    double blendWeight(double x) const;
+    /// Rail-node index k and Hermite weights for rail r at x (x inside the section).
+    int hermite(int rail, double x, double w[4]) const { return reduced->railHermite(rail, x, w); }
+};
+
+/// Builds the run-time data; `dynamicCount` must be ≤ reduced.dynamicCount.
+CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
+                                 double blendLength);
+
+/// Irregularity the wheels see: vertical (m, rail top higher = positive) per rail at x.
+using VerticalIrregularity = std::function<double(int rail, double x)>;
+
+} // namespace trackbed::track_subgrade

@@ -1,0 +1,184 @@
+#include "plugins/track_subgrade/track_subgrade_coupling.h"
+
+#include "common/input_error.h"
+#include "contact/hertz_contact.h"
+#include "plugins/track_subgrade/irregularity_source.h"
+#include "plugins/track_subgrade/reduced_model_source.h"
+#include "vehicles/train_model.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace trackbed::track_subgrade {
+
+namespace {
+/// Blend length at each end of the FE section (m): five fastener bays, long enough for a
+/// smooth hand-over at heavy-haul speeds and short against a 40 m model.
+constexpr double kBlendLength = 3.0;
+/// A wheel out of contact longer than this has left the rail (s).
+constexpr double kMaxLossOfContact = 0.05;
+/// Lateral wheelset displacement at which the flange would have climbed the rail (m).
+constexpr double kDerailmentLateral = 0.03;
+} // namespace
+
+void TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
+    setup_ = setup;
+    std::shared_ptr<const track::ReducedModel> reduced =
+        loadOrBuildReducedModel(setup.trackFile, setup.probes, setup.cacheDir);
+    track_ = std::make_shared<CoupledTrack>(prepareCoupledTrack(reduced, kBlendLength));
+    const auto& rm = *reduced;
+    const int nd = rm.dynamicCount, nq = rm.size() - nd;
+    probeStressQuasiStatic_ = rm.probeStressZZRows.rightCols(nq);
+    probeUzQuasiStatic_ = rm.probeDisplacementZRows.rightCols(nq);
+    for (int i = 0; i < nq; ++i) {
+        const double invOmega = 1.0 / std::sqrt(rm.omegaSquared[nd + i]);
+        probeStressQuasiStatic_.col(i) *= invOmega;
+        probeUzQuasiStatic_.col(i) *= invOmega;
+    }
+}
+
+void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSubsystem& forces,
+                                  const vehicles::TrainModel& train, double runStart,
+                                  double runEnd) {
+    train_ = &train;
+    irregularity_ = makeVerticalIrregularity(setup_.irregularity, runStart, runEnd);
+    std::vector<WheelContact> wheels;
+    for (const auto& ws : train.wheelsets) {
+        // Zhai's contact constant for a worn (LM-type) freight tread, VALIDATION_DATA §2.1.
+        const double G = contact::zhaiContactConstant(ws.wheelRadius, contact::TreadType::Worn);
+        for (int side = 0; side < 2; ++side) {
+            WheelContact w;
+            w.body = ws.body;
+            w.station = side == 0 ? ws.leftContactStation : ws.rightContactStation;
+            w.rail = side;
+            w.contactConstant = G;
+            w.staticLoad = side == 0 ? ws.staticLoadLeft : ws.staticLoadRight;
+            wheels.push_back(w);
+        }
+    }
+    force_ = new TrackSubgradeForce(forces, track_, std::move(wheels), irregularity_);
+    SimTK::Force::Custom(forces, force_); // the subsystem owns the implementation
+}
+
+void TrackSubgradeCoupling::initialize(SimTK::State& state) const {
+    // Every wheel starts on the equivalent track, statically deflected under its load; the
+    // vehicle sinks by that deflection plus the Hertz approach, so the start is an equilibrium.
+    const int nw = force_->wheelCount();
+    const EquivalentTrack& eq = track_->equivalent;
+    SimTK::Vector& z = state.updZ(force_->subsystem());
+    const int z0 = force_->zStart();
+    const int nd = track_->dynamicCount;
+    double meanDrop = 0.0;
+    for (int j = 0; j < nw; ++j) {
+        const WheelContact& w = force_->wheels()[j];
+        const double deflection = -w.staticLoad / eq.stiffness;
+        z[z0 + 2 * nd + j] = deflection;
+        const double approach = w.contactConstant * std::pow(w.staticLoad, 2.0 / 3.0);
+        meanDrop += deflection - approach;
+    }
+    meanDrop /= nw;
+    // Every body of the train is mobilized from the moving reference frame with q = 0 the
+    // design configuration (vehicles/train_model.h), so a common vertical translation keeps
+    // every suspension preload unchanged.
+    const SimTK::Vec3 drop(0, 0, meanDrop);
+    for (const auto& car : train_->cars) {
+        car.carBody.setQToFitTranslation(state, drop);
+        for (const auto& bogie : car.bogies) bogie.setQToFitTranslation(state, drop);
+    }
+    for (const auto& ws : train_->wheelsets) ws.body.getParentMobilizedBody().setQToFitTranslation(state, drop);
+}
+
+void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
+    ContactEvaluation e;
+    force_->evaluate(state, e);
+    const auto& rm = *track_->reduced;
+    const int nd = track_->dynamicCount;
+    const Eigen::VectorXd sigma = rm.probeStressZZRows.leftCols(nd) * e.qd +
+                                  probeStressQuasiStatic_ * e.generalizedQuasiStatic;
+    const Eigen::VectorXd uz = rm.probeDisplacementZRows.leftCols(nd) * e.qd +
+                               probeUzQuasiStatic_ * e.generalizedQuasiStatic;
+    const Eigen::VectorXd az = rm.probeDisplacementZRows.leftCols(nd) * e.ad;
+    out.time = state.getTime();
+    const size_t np = rm.probes.size();
+    out.probeSigmaZZ.resize(np);
+    out.probeUz.resize(np);
+    out.probeAz.resize(np);
+    for (size_t p = 0; p < np; ++p) {
+        out.probeSigmaZZ[p] = -sigma[p]; // compression positive
+        out.probeUz[p] = uz[p];
+        out.probeAz[p] = az[p];
+    }
+    out.wheelLoads = e.load;
+}
+
+void TrackSubgradeCoupling::check(const SimTK::State& state) const {
+    const SimTK::Vector& z = state.getZ(force_->subsystem());
+    for (int i = 0; i < z.size(); ++i) {
+        if (!std::isfinite(z[i])) {
+            std::ostringstream msg;
+            msg << "track state is not finite at t = " << state.getTime() << " s";
+            throw NumericalError(msg.str());
+        }
+    }
+    ContactEvaluation e;
+    force_->evaluate(state, e);
+    std::vector<double>& lostSince = lostContactSince_;
+    lostSince.resize(e.load.size(), -1.0);
+    for (size_t j = 0; j < e.load.size(); ++j) {
+        if (e.load[j] > 0.0) {
+            lostSince[j] = -1.0;
+        } else if (lostSince[j] < 0.0) {
+            lostSince[j] = state.getTime();
+        } else if (state.getTime() - lostSince[j] > kMaxLossOfContact) {
+            std::ostringstream msg;
+            msg << "wheel " << j / 2 + 1 << (j % 2 ? " right" : " left") << " lost contact for more than "
+                << kMaxLossOfContact << " s at t = " << state.getTime() << " s, x = " << e.x[j] << " m";
+            throw NumericalError(msg.str());
+        }
+    }
+    for (const auto& ws : train_->wheelsets) {
+        const SimTK::Vec3 p = ws.body.getBodyOriginLocation(state);
+        if (std::abs(p[1]) > kDerailmentLateral) {
+            std::ostringstream msg;
+            msg << "a wheelset left the rail head (lateral displacement " << p[1] * 1e3
+                << " mm) at t = " << state.getTime() << " s, x = " << p[0] << " m";
+            throw NumericalError(msg.str());
+        }
+    }
+}
+
+void TrackSubgradeCoupling::staticProbeResponse(const std::vector<int>& rail,
+                                                const std::vector<double>& x,
+                                                const std::vector<double>& load,
+                                                std::vector<double>& sigmaZZ,
+                                                std::vector<double>& uz) const {
+    const auto& rm = *track_->reduced;
+    const int n = rm.size();
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), row(n);
+    for (size_t j = 0; j < x.size(); ++j) {
+        const double s = track_->blendWeight(x[j]);
+        if (s <= 0.0) continue; // on the equivalent track: does not load the FE section
+        rm.railVerticalRow(rail[j], x[j], row.data());
+        g -= (s * load[j]) * row;
+    }
+    // Static response of every coordinate: q = Λ⁻¹ g (exact statics of the reduced model).
+    const Eigen::VectorXd q = g.cwiseQuotient(rm.omegaSquared);
+    const Eigen::VectorXd sigma = rm.probeStressZZRows * q;
+    const Eigen::VectorXd u = rm.probeDisplacementZRows * q;
+    sigmaZZ.resize(sigma.size());
+    uz.resize(u.size());
+    for (Eigen::Index p = 0; p < sigma.size(); ++p) {
+        sigmaZZ[p] = -sigma[p];
+        uz[p] = u[p];
+    }
+}
+
+std::vector<ProbeSpec> TrackSubgradeCoupling::probes() const {
+    std::vector<ProbeSpec> out;
+    for (const auto& p : track_->reduced->probes) out.push_back({p.depth, p.lateral, p.x, p.label});
+    return out;
+}
+
+std::string TrackSubgradeCoupling::trackModelHash() const { return track_->reduced->hash; }
+
+} // namespace trackbed::track_subgrade

@@ -1,0 +1,46 @@
+// TrackSubgradeCoupling: the TrackCoupling the `track_subgrade` plugin registers. Per case it
+// reads the track description, builds (or loads from the cache) the reduced track–subgrade
+// model with the case's probes, generates the irregularity, and adds a TrackSubgradeForce
+// for every wheel of the train.
+// Frame: track frame = Simbody Ground (x along the track, y left, z up); SI units.
+#pragma once
+
+#include "framework/api/track_coupling.h"
+#include "plugins/track_subgrade/coupled_track.h"
+#include "plugins/track_subgrade/track_subgrade_force.h"
+
+#include <memory>
+
+namespace trackbed::track_subgrade {
+
+
+
+class TrackSubgradeCoupling : public TrackCoupling {
+public:
+    void prepare(const CouplingSetup& setup) override;
+    void build(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
+               const vehicles::TrainModel& train, double runStart, double runEnd) override;
+    void initialize(SimTK::State& state) const override;
+    void sample(const SimTK::State& state, CouplingSample& out) const override;
+    void check(const SimTK::State& state) const override;
+    void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
+                             const std::vector<double>& load, std::vector<double>& sigmaZZ,
+                             std::vector<double>& uz) const override;
+    std::vector<ProbeSpec> probes() const override;
+    std::string trackModelHash() const override;
+    double trackStart() const override { return track_->sectionStart; }
+    double trackEnd() const override { return track_->sectionEnd; }
+
+private:
+    CouplingSetup setup_;
+    std::shared_ptr<const CoupledTrack> track_;
+    const vehicles::TrainModel* train_ = nullptr;
+    TrackSubgradeForce* force_ = nullptr; // owned by the Simbody force subsystem
+    VerticalIrregularity irregularity_;
+    /// Probe rows for the quasi-static coordinates, pre-scaled by 1/ω (see coupled_track.h).
+    Eigen::MatrixXd probeStressQuasiStatic_, probeUzQuasiStatic_;
+    /// Per wheel: the time its contact was lost (−1 while in contact); check() updates it.
+    mutable std::vector<double> lostContactSince_;
+};
+
+} // namespace trackbed::track_subgrade

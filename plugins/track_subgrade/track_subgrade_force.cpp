@@ -1,0 +1,169 @@
+#include "plugins/track_subgrade/track_subgrade_force.h"
+
+#include "common/input_error.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace trackbed::track_subgrade {
+
+TrackSubgradeForce::TrackSubgradeForce(const SimTK::GeneralForceSubsystem& forces,
+                                       std::shared_ptr<const CoupledTrack> track,
+                                       std::vector<WheelContact> wheels,
+                                       VerticalIrregularity irregularity)
+    : subsystem_(forces.getMySubsystemIndex()), track_(std::move(track)),
+      wheels_(std::move(wheels)), irregularity_(std::move(irregularity)),
+      nd_(track_->dynamicCount) {}
+
+void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
+    SimTK::Vector z(zSize(), 0.0);
+    zStart_ = state.allocateZ(subsystem_, z);
+}
+
+void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e) const {
+    const CoupledTrack& ct = *track_;
+    const int nw = wheelCount();
+    const SimTK::Vector& z = state.getZ(subsystem_);
+    const int z0 = zStart_;
+    e.qd.resize(nd_);
+    e.vd.resize(nd_);
+    for (int i = 0; i < nd_; ++i) {
+        e.qd[i] = z[z0 + i];
+        e.vd[i] = z[z0 + nd_ + i];
+    }
+    e.x.assign(nw, 0.0);
+    e.blend.assign(nw, 0.0);
+    e.wheelZ.assign(nw, 0.0);
+    e.railZ.assign(nw, 0.0);
+    e.compression.assign(nw, 0.0);
+    e.load.assign(nw, 0.0);
+
+    // 1. Contact points, blending weights, free compression (quasi-static track undeflected).
+    std::vector<int> onModel;
+    std::vector<std::array<double, 4>> weights(nw);
+    std::vector<int> node(nw, -1);
+    Eigen::VectorXd a(nw), G(nw);
+    for (int j = 0; j < nw; ++j) {
+        const WheelContact& w = wheels_[j];
+        const SimTK::Vec3 p = w.body.findStationLocationInGround(state, w.station);
+        e.x[j] = p[0];
+        e.wheelZ[j] = p[2];
+        const double s = ct.blendWeight(p[0]);
+        e.blend[j] = s;
+        const double weq = z[z0 + 2 * nd_ + j];
+        double railDynamic = 0.0;
+        if (s > 0.0) {
+            node[j] = ct.hermite(w.rail, p[0], weights[j].data());
+            const Eigen::MatrixXd& rows = ct.railNodeRowsDynamic[w.rail];
+            for (int c = 0; c < 4; ++c) {
+                const int r = 2 * node[j] + c; // (uz_k, θy_k, uz_k+1, θy_k+1)
+                railDynamic += weights[j][c] * rows.row(r).dot(e.qd);
+            }
+            onModel.push_back(j);
+        }
+        const double irr = irregularity_ ? irregularity_(w.rail, p[0]) : 0.0;
+        e.railZ[j] = s * railDynamic + (1.0 - s) * weq + irr;
+        a[j] = e.railZ[j] - p[2];
+        G[j] = w.contactConstant;
+    }
+
+    // 2. Quasi-static compliance among the wheels on the model: C_jl = s_j s_l hᵀ R h.
+    const int m = static_cast<int>(onModel.size());
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nw, nw);
+    for (int aIdx = 0; aIdx < m; ++aIdx) {
+        const int j = onModel[aIdx];
+        const int rj = ct.railOffset[wheels_[j].rail] + 2 * node[j];
+        for (int bIdx = aIdx; bIdx < m; ++bIdx) {
+            const int l = onModel[bIdx];
+            const int rl = ct.railOffset[wheels_[l].rail] + 2 * node[l];
+            double c = 0.0;
+            for (int p = 0; p < 4; ++p)
+                for (int q = 0; q < 4; ++q)
+                    c += weights[j][p] * weights[l][q] * ct.railNodeCompliance(rj + p, rl + q);
+            c *= e.blend[j] * e.blend[l];
+            C(j, l) = c;
+            C(l, j) = c;
+        }
+    }
+
+    // 3. Loads of all wheels together (loss of contact included).
+    if (warmLoads_.size() != nw) {
+        warmLoads_.resize(nw);
+        for (int j = 0; j < nw; ++j) warmLoads_[j] = wheels_[j].staticLoad;
+    }
+    Eigen::VectorXd P = warmLoads_;
+    solver_.solve(a, C, G, P, 1e-6 * (1.0 + P.maxCoeff()));
+    warmLoads_ = P;
+    const Eigen::VectorXd deflection = C * P;
+    for (int j = 0; j < nw; ++j) {
+        e.load[j] = P[j];
+        e.compression[j] = a[j] - deflection[j];
+        e.railZ[j] -= deflection[j];
+    }
+
+    // 4. Generalized forces on the track: a downward force s_j P_j on rail at x_j.
+    e.generalizedDynamic = Eigen::VectorXd::Zero(nd_);
+    const int nq = ct.reduced->size() - nd_;
+    e.generalizedQuasiStatic = Eigen::VectorXd::Zero(nq);
+    for (int j : onModel) {
+        const double f = -e.blend[j] * P[j];
+        if (f == 0.0) continue;
+        const Eigen::MatrixXd& rows = ct.railNodeRowsDynamic[wheels_[j].rail];
+        const Eigen::MatrixXd& rowsQ = ct.railNodeRowsQuasiStatic[wheels_[j].rail];
+        for (int c = 0; c < 4; ++c) {
+            const int r = 2 * node[j] + c;
+            e.generalizedDynamic.noalias() += (f * weights[j][c]) * rows.row(r).transpose();
+            e.generalizedQuasiStatic.noalias() += (f * weights[j][c]) * rowsQ.row(r).transpose();
+        }
+    }
+
+    // 5. Accelerations of the dynamic coordinates: q̈ = g − D q̇ − Ω² q.
+    const auto& rm = *ct.reduced;
+    if (rm.dampingIsDiagonal) {
+        e.ad = e.generalizedDynamic - ct.dampingDiagonal.cwiseProduct(e.vd) -
+               ct.omegaSquaredDynamic.cwiseProduct(e.qd);
+    } else {
+        e.ad = e.generalizedDynamic - rm.damping * e.vd - ct.omegaSquaredDynamic.cwiseProduct(e.qd);
+    }
+    // Equivalent track: m ẅ + c ẇ + k w = −(1 − s) P.
+    e.eqAcceleration.assign(nw, 0.0);
+    const EquivalentTrack& eq = ct.equivalent;
+    for (int j = 0; j < nw; ++j) {
+        const double w = z[z0 + 2 * nd_ + j];
+        const double v = z[z0 + 2 * nd_ + nw + j];
+        e.eqAcceleration[j] =
+            (-(1.0 - e.blend[j]) * P[j] - eq.damping * v - eq.stiffness * w) / eq.mass;
+    }
+}
+
+void TrackSubgradeForce::calcForce(const SimTK::State& state,
+                                   SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    ContactEvaluation& e = scratch_;
+    evaluate(state, e);
+    const int nw = wheelCount();
+    for (int j = 0; j < nw; ++j) {
+        if (!std::isfinite(e.load[j])) {
+            std::ostringstream msg;
+            msg << "wheel " << j << " load is not finite at t = " << state.getTime()
+                << " s, x = " << e.x[j] << " m";
+            throw NumericalError(msg.str());
+        }
+        if (e.load[j] == 0.0) continue;
+        wheels_[j].body.applyForceToBodyPoint(state, wheels_[j].station,
+                                              SimTK::Vec3(0, 0, e.load[j]), bodyForces);
+    }
+    SimTK::Vector& zdot = state.updZDot(subsystem_);
+    const int z0 = zStart_;
+    const SimTK::Vector& z = state.getZ(subsystem_);
+    for (int i = 0; i < nd_; ++i) {
+        zdot[z0 + i] = e.vd[i];
+        zdot[z0 + nd_ + i] = e.ad[i];
+    }
+    for (int j = 0; j < nw; ++j) {
+        zdot[z0 + 2 * nd_ + j] = z[z0 + 2 * nd_ + nw + j];
+        zdot[z0 + 2 * nd_ + nw + j] = e.eqAcceleration[j];
+    }
+}
+
+} // namespace trackbed::track_subgrade

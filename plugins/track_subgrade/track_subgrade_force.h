@@ -1,0 +1,79 @@
+// TrackSubgradeForce: the Simbody force element that embeds the reduced track–subgrade model
+// and the wheel–rail contact. It owns auxiliary states (Z):
+//     [ q_d (nd) | q̇_d (nd) | w_eq (nw) | ẇ_eq (nw) ]
+// q_d: the reduced model's dynamic coordinates; w_eq: the equivalent track's rail deflection
+// under each wheel (up positive), used while the wheel is outside the FE section.
+// Each evaluation finds every wheel's contact point, solves the vertical loads of all wheels
+// together with the quasi-static part of the track (WheelLoadSolver), applies them to the
+// wheelsets and, as generalized forces, to the track.
+//
+// Frame: Simbody Ground = track frame (x along the track in the running direction, y left,
+// z up); SI units. Follows Simbody's CableSpring pattern: Z allocated in realizeTopology.
+#pragma once
+
+#include "plugins/track_subgrade/coupled_track.h"
+#include "plugins/track_subgrade/wheel_load_solver.h"
+
+#include <Simbody.h>
+
+#include <memory>
+#include <vector>
+
+namespace trackbed::track_subgrade {
+
+/// One wheel: the wheelset body, the nominal contact point on it and the rail it runs on.
+struct WheelContact {
+    SimTK::MobilizedBody body;
+    SimTK::Vec3 station;       ///< nominal contact point in the wheelset body frame (m)
+    int rail = 0;              ///< 0 left (+y), 1 right (−y)
+    double contactConstant = 0.0; ///< Hertz G (m/N^{2/3})
+    double staticLoad = 0.0;   ///< N
+};
+
+/// Everything one evaluation computes; used to apply forces and to report.
+struct ContactEvaluation {
+    std::vector<double> x, blend, wheelZ, railZ, compression, load;
+    Eigen::VectorXd generalizedDynamic;  ///< Φ_dᵀ F
+    Eigen::VectorXd generalizedQuasiStatic; ///< Λ_qs^{-1/2} Φ_qsᵀ F (scaled coordinates)
+    Eigen::VectorXd qd, vd, ad;          ///< dynamic coordinates, rates, accelerations
+    std::vector<double> eqAcceleration;
+};
+
+class TrackSubgradeForce : public SimTK::Force::Custom::Implementation {
+public:
+    TrackSubgradeForce(const SimTK::GeneralForceSubsystem& forces,
+                       std::shared_ptr<const CoupledTrack> track, std::vector<WheelContact> wheels,
+                       VerticalIrregularity irregularity);
+
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return false; }
+    void realizeTopology(SimTK::State& state) const override;
+
+    /// Computes loads and state derivatives without touching the state (const, reentrant
+    /// apart from the solver's warm start).
+    void evaluate(const SimTK::State& state, ContactEvaluation& out) const;
+
+    int wheelCount() const { return static_cast<int>(wheels_.size()); }
+    const std::vector<WheelContact>& wheels() const { return wheels_; }
+    const CoupledTrack& track() const { return *track_; }
+    /// Offsets into this force's Z vector.
+    int zSize() const { return 2 * nd_ + 2 * wheelCount(); }
+    SimTK::ZIndex zStart() const { return zStart_; }
+    SimTK::SubsystemIndex subsystem() const { return subsystem_; }
+
+private:
+    SimTK::SubsystemIndex subsystem_;
+    std::shared_ptr<const CoupledTrack> track_;
+    std::vector<WheelContact> wheels_;
+    VerticalIrregularity irregularity_;
+    int nd_ = 0;
+    mutable SimTK::ZIndex zStart_;
+    mutable WheelLoadSolver solver_;
+    mutable Eigen::VectorXd warmLoads_;
+    mutable ContactEvaluation scratch_;
+};
+
+} // namespace trackbed::track_subgrade

@@ -1,0 +1,3 @@
+# Scenario plugin `heavy-haul-study` (see heavy_haul_study.cpp and README.md).
+trackbed_add_plugin(heavy_haul_study SOURCES heavy_haul_study.cpp study_report.cpp)
+target_compile_definitions(heavy_haul_study PRIVATE STUDY_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")

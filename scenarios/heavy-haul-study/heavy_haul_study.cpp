@@ -1,0 +1,150 @@
+// Scenario `heavy-haul-study`: the study "Dynamic Characteristics of Railway Subgrade under
+// Heavy Haul Train" (see README.md in this folder) — 8-car trains of 23, 25, 27 and 30 t
+// axle load at 5–100 km/h over the heavy-haul track, stress and acceleration at the 18 depths
+// of the study's Table 3, under the track centreline and under the left rail.
+//
+// Run:   trackbed run heavy-haul-study                       (the whole study)
+//        trackbed run heavy-haul-study --set preset=quick    (30 t at 5, 60, 100 km/h)
+//        trackbed run heavy-haul-study --set axle_loads=30 --set speeds=100
+//
+// 1. parameters() declares what a user may set.
+// 2. cases() turns them into one case per (axle load, speed, seed); 5 km/h runs without
+//    irregularity and stands for the static response (as in the study).
+// 3. report() writes tables, plots and the comparison with the study (study_report.cpp).
+#include "framework/api/scenario.h"
+#include "framework/plugin/plugin_api.h"
+#include "framework/plugin/registry.h"
+#include "framework/plugin/search_paths.h"
+#include "scenarios/heavy-haul-study/study_report.h"
+
+#include "common/input_error.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace trackbed::heavy_haul_study {
+
+namespace {
+
+// The 18 depths of the study's Table 3, m below the top of the bedding surface layer.
+const std::vector<double> kStudyDepths = {0.0, 0.35, 0.7, 1.0, 1.4, 1.8, 2.2, 2.6, 3.0,
+                                          3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0, 9.0};
+
+std::string resolveData(const std::vector<SearchDir>& path, const std::string& suffix,
+                        const std::string& nameOrPath, const std::string& key) {
+    if (std::filesystem::exists(nameOrPath)) return nameOrPath;
+    std::string stem = nameOrPath;
+    if (stem.size() > suffix.size() && stem.substr(stem.size() - suffix.size()) == suffix)
+        stem = stem.substr(0, stem.size() - suffix.size());
+    for (const auto& f : findFiles(path, suffix))
+        if (f.name == stem && !f.shadowed) return f.path;
+    throw InputError(InputLocation{"scenario parameters", 0, key}, "\"" + nameOrPath + "\"",
+                     "an existing file or the name of a " + suffix + " file on the search path");
+}
+
+std::string numberText(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+class HeavyHaulStudy : public Scenario {
+public:
+    std::string description() const override {
+        return "The heavy-haul subgrade study: 23–30 t, 5–100 km/h, stress and acceleration vs depth";
+    }
+
+    std::vector<ParameterSpec> parameters() const override {
+        using T = ParameterSpec::Type;
+        return {
+            {"preset", T::String, "full", 0, 0, {"full", "quick"},
+             "full: the study's sweep; quick: 30 t at 5, 60, 100 km/h (minutes on 2 cores)"},
+            {"axle_loads", T::NumberList, "23,25,27,30", 21, 30, {},
+             "axle loads (t); each selects vehicles/wagon-<load>t.urdf"},
+            {"speeds", T::NumberList, "5,50,55,60,65,70,75,80,85,90,95,100", 1, 120, {},
+             "speeds (km/h); the lowest is run without irregularity as the static reference"},
+            {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)"},
+            {"cars", T::Integer, "8", 1, 20, {}, "cars per train"},
+            {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)"},
+            {"irregularity", T::Boolean, "true", 0, 0, {},
+             "false: every run on a smooth track (checks and studies of the track alone)"},
+            {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity"},
+            {"sato_A", T::Number, "4.15e-8", 0, 1e-5, {}, "Sato short-wave coefficient (m²·rad/m)"},
+            {"static_method", T::String, "quasi-static", 0, 0, {"quasi-static", "dynamic"},
+             "how the static-reference run is computed"},
+            {"time_step", T::Number, "1e-4", 1e-6, 1e-2, {}, "integration step (s)"},
+            {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
+        };
+    }
+
+    std::vector<CaseSpec> cases(const ParameterSet& p) const override {
+        std::vector<double> loads = p.numbers("axle_loads");
+        std::vector<double> speeds = p.numbers("speeds");
+        if (p.string("preset") == "quick") {
+            loads = {30};
+            speeds = {5, 60, 100};
+        }
+        const std::vector<double> seeds = p.numbers("seeds");
+        const std::string track = resolveData(trackSearchPath(), ".toml", p.string("track"), "track");
+        double slowest = 1e300;
+        for (double v : speeds) slowest = std::min(slowest, v);
+
+        std::vector<ProbeSpec> probes;
+        for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
+        for (double d : kStudyDepths) probes.push_back({d, 0.75, -1.0, "under left rail"});
+
+        std::vector<CaseSpec> out;
+        for (double load : loads) {
+            if (std::abs(load - std::round(load)) > 1e-9) {
+                throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                                 numberText(load), "whole tonnes (one wagon file per load)");
+            }
+            const std::string wagon = "wagon-" + numberText(load) + "t";
+            const std::string vehicle = resolveData(vehicleSearchPath(), ".urdf", wagon, "axle_loads");
+            for (double v : speeds) {
+                const bool reference = v == slowest;
+                const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : seeds;
+                for (double seed : caseSeeds) {
+                    CaseSpec c;
+                    std::ostringstream id;
+                    id << numberText(load) << "t_" << numberText(v) << "kmh";
+                    if (!reference) id << "_seed" << static_cast<long>(seed);
+                    c.id = id.str();
+                    c.vehicleFile = vehicle;
+                    c.cars = static_cast<int>(p.integer("cars"));
+                    c.speedKmh = v;
+                    c.axleLoadT = load;
+                    c.trackFile = track;
+                    c.probes = probes;
+                    c.timeStep = p.number("time_step");
+                    c.outputRateHz = p.number("output_rate_hz");
+                    c.irregularity.enabled = !reference && p.boolean("irregularity");
+                    c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
+                    c.irregularity.satoA = p.number("sato_A");
+                    c.irregularity.seed = static_cast<std::uint64_t>(seed);
+                    c.quasiStatic = reference && p.string("static_method") == "quasi-static";
+                    c.tags = {{"reference", reference ? "static" : "dynamic"}};
+                    out.push_back(c);
+                }
+            }
+        }
+        return out;
+    }
+
+    void report(const ParameterSet& p, const std::vector<CaseResult>& results,
+                const std::string& outDir) const override {
+        writeStudyReport(p, results, outDir, kStudyDepths);
+    }
+};
+
+void registerHeavyHaulStudy(Registry& registry) {
+    registry.addScenario("heavy-haul-study",
+                         "The heavy-haul subgrade study (23–30 t, 5–100 km/h, 18 depths)",
+                         [] { return std::make_unique<HeavyHaulStudy>(); });
+}
+
+} // namespace
+} // namespace trackbed::heavy_haul_study
+
+TRACKBED_REGISTER_PLUGIN("heavy-haul-study", trackbed::heavy_haul_study::registerHeavyHaulStudy)

@@ -1,0 +1,383 @@
+#include "scenarios/heavy-haul-study/study_report.h"
+
+#include "framework/run/case_output.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace trackbed::heavy_haul_study {
+
+namespace {
+
+// Mean over seeds of the maxima of one (axle load, speed) at one probe.
+struct Cell {
+    double sigmaKPa = 0.0, azMs2 = 0.0;
+    int count = 0;
+};
+// key: (axle load, speed, lateral, depth)
+using Key = std::tuple<double, double, double, double>;
+
+struct Collected {
+    std::map<Key, Cell> cells;
+    std::set<double> loads, speeds, laterals;
+    std::map<std::pair<double, double>, std::string> folderOf; // (load, speed) → a case folder
+};
+
+Collected collect(const std::vector<CaseResult>& results) {
+    Collected c;
+    for (const auto& r : results) {
+        if (!r.ok || r.summaryJson.empty()) continue;
+        const auto j = nlohmann::json::parse(r.summaryJson);
+        const double load = j.at("axle_load_t").get<double>();
+        const double speed = j.at("speed_kmh").get<double>();
+        c.loads.insert(load);
+        c.speeds.insert(speed);
+        c.folderOf.emplace(std::make_pair(load, speed), r.folder);
+        for (const auto& p : j.at("probes")) {
+            const double lat = p.at("lateral_m").get<double>();
+            c.laterals.insert(lat);
+            Cell& cell = c.cells[Key{load, speed, lat, p.at("depth_m").get<double>()}];
+            cell.sigmaKPa += p.at("max_sigma_zz_kPa").get<double>();
+            cell.azMs2 += p.at("max_az_m_s2").get<double>();
+            ++cell.count;
+        }
+    }
+    for (auto& kv : c.cells) {
+        kv.second.sigmaKPa /= kv.second.count;
+        kv.second.azMs2 /= kv.second.count;
+    }
+    return c;
+}
+
+std::string num(double v, int digits = 4) {
+    if (!std::isfinite(v)) return "";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+
+// A table written both as CSV and as Markdown.
+struct Table {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    void write(const std::string& base, const std::string& title) const {
+        std::ostringstream csv, md;
+        for (size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
+        csv << '\n';
+        for (const auto& r : rows) {
+            for (size_t i = 0; i < r.size(); ++i) csv << (i ? "," : "") << r[i];
+            csv << '\n';
+        }
+        md << "### " << title << "\n\n|";
+        for (const auto& h : header) md << ' ' << h << " |";
+        md << "\n|";
+        for (size_t i = 0; i < header.size(); ++i) md << "---|";
+        md << '\n';
+        for (const auto& r : rows) {
+            md << '|';
+            for (const auto& v : r) md << ' ' << v << " |";
+            md << '\n';
+        }
+        writeFileAtomically(base + ".csv", csv.str());
+        writeFileAtomically(base + ".md", md.str());
+    }
+    std::string markdown(const std::string& title) const {
+        std::ostringstream md;
+        md << "### " << title << "\n\n|";
+        for (const auto& h : header) md << ' ' << h << " |";
+        md << "\n|";
+        for (size_t i = 0; i < header.size(); ++i) md << "---|";
+        md << '\n';
+        for (const auto& r : rows) {
+            md << '|';
+            for (const auto& v : r) md << ' ' << v << " |";
+            md << '\n';
+        }
+        return md.str();
+    }
+};
+
+const Cell* find(const Collected& c, double load, double speed, double lat, double depth) {
+    auto it = c.cells.find(Key{load, speed, lat, depth});
+    return it == c.cells.end() ? nullptr : &it->second;
+}
+
+// Reads the study's CSV (comment lines start with '#').
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+    std::vector<std::vector<std::string>> rows;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::string cell;
+        std::istringstream ls(line);
+        while (std::getline(ls, cell, ',')) cells.push_back(cell);
+        if (!line.empty() && line.back() == ',') cells.push_back("");
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+bool haveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+void plot(const std::string& outDir, const std::string& name, const std::string& script) {
+    const std::string path = (fs::path(outDir) / (name + ".gp")).string();
+    for (const std::string term : {"pngcairo size 900,600", "svg size 900,600"}) {
+        const bool png = term.rfind("png", 0) == 0;
+        std::ofstream gp(path);
+        gp << "set terminal " << (png ? "png size 900,600" : term) << "\n";
+        gp << "set output '" << (fs::path(outDir) / (name + (png ? ".png" : ".svg"))).string() << "'\n";
+        gp << "set grid\nset key outside right\nset datafile separator ','\n" << script;
+        gp.close();
+        const std::string cmd = "gnuplot '" + path + "' >/dev/null 2>&1";
+        if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: gnuplot failed for %s\n", name.c_str());
+    }
+    fs::remove(path);
+}
+
+} // namespace
+
+void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>& results,
+                      const std::string& outDir, const std::vector<double>& depths) {
+    const Collected c = collect(results);
+    if (c.loads.empty()) return;
+    const fs::path tables = fs::path(outDir) / "tables";
+    const fs::path plots = fs::path(outDir) / "plots";
+    fs::create_directories(tables);
+    fs::create_directories(plots);
+    const double reference = *c.speeds.begin();
+    const double fastest = *c.speeds.rbegin();
+    const double centre = 0.0;
+    std::ostringstream md;
+    md << "# Heavy-haul subgrade study — trackbed results\n\n"
+       << "Maxima under the track centreline (lateral 0 m) unless stated; mean over seeds. "
+       << "Static reference: " << num(reference) << " km/h (no irregularity).\n\n";
+
+    // Table 3-like: depth profile at the fastest speed, one column pair per axle load.
+    for (double lat : c.laterals) {
+        Table t;
+        t.header = {"depth_m"};
+        for (double load : c.loads) {
+            t.header.push_back(num(load) + "t_stress_kPa");
+            t.header.push_back(num(load) + "t_acceleration_m_s2");
+        }
+        for (double d : depths) {
+            std::vector<std::string> row{num(d, 3)};
+            for (double load : c.loads) {
+                const Cell* cell = find(c, load, fastest, lat, d);
+                row.push_back(cell ? num(cell->sigmaKPa) : "");
+                row.push_back(cell ? num(cell->azMs2) : "");
+            }
+            t.rows.push_back(row);
+        }
+        const std::string where = lat == 0 ? "centreline" : "lateral_" + num(lat, 3) + "m";
+        t.write((tables / ("depth_profile_" + num(fastest) + "kmh_" + where)).string(),
+                "Maxima versus depth at " + num(fastest) + " km/h (" + where + ")");
+        if (lat == centre) md << t.markdown("Maxima versus depth at " + num(fastest) + " km/h (centreline)") << '\n';
+    }
+
+    // Tables 4–7-like: per axle load, quantity × depth × speed (centreline).
+    const std::vector<double> keyDepths = {0.0, 0.7, 3.0, 6.0, 9.0};
+    for (double load : c.loads) {
+        Table t;
+        t.header = {"quantity", "depth_m"};
+        for (double v : c.speeds) t.header.push_back("v" + num(v));
+        for (const char* q : {"acceleration", "stress"}) {
+            for (double d : keyDepths) {
+                std::vector<std::string> row{q, num(d, 2)};
+                for (double v : c.speeds) {
+                    const Cell* cell = find(c, load, v, centre, d);
+                    const bool acc = std::string(q) == "acceleration";
+                    row.push_back(!cell || (acc && v == reference) ? "" : num(acc ? cell->azMs2 : cell->sigmaKPa));
+                }
+                t.rows.push_back(row);
+            }
+        }
+        t.write((tables / ("speed_sweep_" + num(load) + "t")).string(),
+                "Maxima versus speed, " + num(load) + " t (centreline)");
+        md << t.markdown("Maxima versus speed, " + num(load) + " t (centreline; stress kPa, acceleration m/s²)") << '\n';
+    }
+
+    // Dynamic stress coefficient = dynamic stress / static-reference stress, same depth.
+    Table k;
+    k.header = {"axle_load_t", "depth_m"};
+    for (double v : c.speeds)
+        if (v != reference) k.header.push_back("v" + num(v));
+    for (double load : c.loads)
+        for (double d : keyDepths) {
+            std::vector<std::string> row{num(load), num(d, 2)};
+            const Cell* ref = find(c, load, reference, centre, d);
+            for (double v : c.speeds) {
+                if (v == reference) continue;
+                const Cell* cell = find(c, load, v, centre, d);
+                row.push_back(cell && ref && ref->sigmaKPa > 0 ? num(cell->sigmaKPa / ref->sigmaKPa) : "");
+            }
+            k.rows.push_back(row);
+        }
+    k.write((tables / "dynamic_stress_coefficient").string(), "Dynamic stress coefficient (centreline)");
+    md << k.markdown("Dynamic stress coefficient (dynamic / " + num(reference) + " km/h stress, centreline)") << '\n';
+
+    // Comparison with the study at 30 t.
+    const fs::path refDir = STUDY_REFERENCE_DIR;
+    if (c.loads.count(30.0)) {
+        md << "## 30 t: trackbed beside the study\n\n"
+           << "Ratio = trackbed / study. The study's values: `reference/` (its Tables 3 and 7).\n\n";
+        auto depthRows = readCsv((refDir / "depth_profile_30t_100kmh.csv").string());
+        if (!depthRows.empty() && c.speeds.count(100.0)) {
+            Table t;
+            t.header = {"depth_m", "stress_study_kPa", "stress_trackbed_kPa", "ratio",
+                        "acc_study_m_s2", "acc_trackbed_m_s2", "ratio"};
+            for (size_t i = 1; i < depthRows.size(); ++i) {
+                const double d = std::atof(depthRows[i][0].c_str());
+                const double s = std::atof(depthRows[i][1].c_str());
+                const double a = std::atof(depthRows[i][2].c_str());
+                const Cell* cell = find(c, 30.0, 100.0, centre, d);
+                t.rows.push_back({depthRows[i][0], num(s), cell ? num(cell->sigmaKPa) : "",
+                                  cell ? num(cell->sigmaKPa / s, 3) : "", num(a),
+                                  cell ? num(cell->azMs2) : "", cell ? num(cell->azMs2 / a, 3) : ""});
+            }
+            t.write((tables / "compare_study_depth_30t_100kmh").string(), "30 t, 100 km/h versus depth");
+            md << t.markdown("30 t, 100 km/h versus depth (study Table 3)") << '\n';
+        }
+        auto speedRows = readCsv((refDir / "speed_sweep_30t.csv").string());
+        if (!speedRows.empty()) {
+            Table t;
+            t.header = {"quantity", "depth_m", "speed_kmh", "study", "trackbed", "ratio"};
+            const auto& head = speedRows[0];
+            for (size_t i = 1; i < speedRows.size(); ++i) {
+                const std::string q = speedRows[i][0];
+                const double d = std::atof(speedRows[i][1].c_str());
+                for (size_t col = 2; col < head.size() && col < speedRows[i].size(); ++col) {
+                    if (speedRows[i][col].empty()) continue;
+                    const double v = std::atof(head[col].c_str() + 1);
+                    if (!c.speeds.count(v)) continue;
+                    const double study = std::atof(speedRows[i][col].c_str());
+                    const Cell* cell = find(c, 30.0, v, centre, d);
+                    const double ours = !cell ? NAN : (q == "stress" ? cell->sigmaKPa : cell->azMs2);
+                    t.rows.push_back({q, num(d, 2), num(v), num(study), num(ours),
+                                      std::isfinite(ours) ? num(ours / study, 3) : ""});
+                }
+            }
+            t.write((tables / "compare_study_speed_30t").string(), "30 t versus speed");
+            md << t.markdown("30 t versus speed (study Table 7)") << '\n';
+        }
+    }
+
+    // Plots.
+    if (haveGnuplot()) {
+        // Data files for gnuplot: depth profiles at the fastest speed, and maxima vs speed.
+        for (double load : c.loads) {
+            std::ostringstream dp, sp;
+            for (double d : depths) {
+                const Cell* cell = find(c, load, fastest, centre, d);
+                if (cell) dp << d << ',' << cell->sigmaKPa << ',' << cell->azMs2 << '\n';
+            }
+            const Cell* ref0 = find(c, load, reference, centre, 0.0);
+            for (double v : c.speeds) {
+                const Cell* cell = find(c, load, v, centre, 0.0);
+                const Cell* cell3 = find(c, load, v, centre, 3.0);
+                if (cell)
+                    sp << v << ',' << cell->sigmaKPa << ',' << cell->azMs2 << ','
+                       << (ref0 && ref0->sigmaKPa > 0 ? cell->sigmaKPa / ref0->sigmaKPa : NAN) << ','
+                       << (cell3 ? cell3->azMs2 : NAN) << '\n';
+            }
+            writeFileAtomically((plots / ("depth_" + num(load) + "t.dat")).string(), dp.str());
+            writeFileAtomically((plots / ("speed_" + num(load) + "t.dat")).string(), sp.str());
+        }
+        auto lines = [&](const std::string& prefix, int col, const std::string& extra = "") {
+            std::ostringstream s;
+            bool first = true;
+            for (double load : c.loads) {
+                s << (first ? "plot " : ", ") << "'" << (plots / (prefix + num(load) + "t.dat")).string()
+                  << "' using " << extra << col << " with linespoints title '" << num(load) << " t'";
+                first = false;
+            }
+            return s.str() + "\n";
+        };
+        plot(plots.string(), "stress_vs_depth",
+             "set xlabel 'max vertical stress (kPa)'\nset ylabel 'depth below bedding surface (m)'\n"
+             "set yrange [*:*] reverse\n" + lines("depth_", 1, "2:"));
+        plot(plots.string(), "acceleration_vs_depth",
+             "set xlabel 'max vertical acceleration (m/s^2)'\nset ylabel 'depth (m)'\nset yrange [*:*] reverse\n" +
+                 lines("depth_", 1, "3:"));
+        plot(plots.string(), "stress_vs_speed",
+             "set xlabel 'speed (km/h)'\nset ylabel 'max stress at bedding surface (kPa)'\n" + lines("speed_", 2, "1:"));
+        plot(plots.string(), "acceleration_vs_speed",
+             "set xlabel 'speed (km/h)'\nset ylabel 'max acceleration at bedding surface (m/s^2)'\n" +
+                 lines("speed_", 3, "1:"));
+        plot(plots.string(), "coefficient_vs_speed",
+             "set xlabel 'speed (km/h)'\nset ylabel 'dynamic stress coefficient (0 m)'\n" + lines("speed_", 4, "1:"));
+        // Coefficient versus depth, heaviest load, every dynamic speed.
+        const double heaviest = *c.loads.rbegin();
+        std::ostringstream cd;
+        for (double d : depths) {
+            const Cell* ref = find(c, heaviest, reference, centre, d);
+            cd << d;
+            for (double v : c.speeds) {
+                if (v == reference) continue;
+                const Cell* cell = find(c, heaviest, v, centre, d);
+                cd << ',' << (cell && ref && ref->sigmaKPa > 0 ? cell->sigmaKPa / ref->sigmaKPa : NAN);
+            }
+            cd << '\n';
+        }
+        writeFileAtomically((plots / "coefficient_depth.dat").string(), cd.str());
+        std::ostringstream cds;
+        cds << "set xlabel 'dynamic stress coefficient (" << num(heaviest) << " t)'\nset ylabel 'depth (m)'\n"
+            << "set yrange [*:*] reverse\n";
+        int col = 2;
+        bool first = true;
+        for (double v : c.speeds) {
+            if (v == reference) continue;
+            cds << (first ? "plot " : ", ") << "'" << (plots / "coefficient_depth.dat").string() << "' using "
+                << col++ << ":1 with linespoints title '" << num(v) << " km/h'";
+            first = false;
+        }
+        if (!first) plot(plots.string(), "coefficient_vs_depth", cds.str() + "\n");
+        // Time histories at 0, 0.7, 3.0, 9.0 m for the heaviest load at the fastest speed.
+        auto it = c.folderOf.find({heaviest, fastest});
+        if (it != c.folderOf.end()) {
+            const std::string csv = it->second + "/histories.csv";
+            std::ifstream in(csv);
+            std::string header;
+            std::getline(in, header);
+            std::vector<std::string> names;
+            std::istringstream hs(header);
+            std::string h;
+            while (std::getline(hs, h, ',')) names.push_back(h);
+            for (const char* q : {"sigma_zz_kPa", "az_m_s2"}) {
+                std::ostringstream s;
+                s << "set xlabel 'time (s)'\nset ylabel '" << q << "'\nset key autotitle columnhead\n";
+                bool any = false;
+                for (double d : {0.0, 0.7, 3.0, 9.0}) {
+                    std::ostringstream want;
+                    want << "d" << d << "_y0_" << q;
+                    for (size_t i = 0; i < names.size(); ++i)
+                        if (names[i] == want.str()) {
+                            s << (any ? ", " : "plot ") << "'" << csv << "' using 1:" << i + 1
+                              << " with lines title '" << d << " m'";
+                            any = true;
+                        }
+                }
+                if (any) plot(plots.string(), std::string("history_") + q, s.str() + "\n");
+            }
+        }
+    }
+
+    md << "\nParameters:";
+    for (const auto& kv : params.values()) md << " `" << kv.first << "=" << kv.second << "`";
+    md << "\n";
+    writeFileAtomically((fs::path(outDir) / "report.md").string(), md.str());
+}
+
+} // namespace trackbed::heavy_haul_study

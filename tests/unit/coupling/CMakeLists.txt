@@ -1,0 +1,2 @@
+trackbed_add_gtest(test_coupling_wheel_load_solver LABEL unit SOURCES test_wheel_load_solver.cpp
+  LIBRARIES trackbed_track_subgrade_core)
