@@ -7,3 +7,6 @@ target_include_directories(validation_track_convergence PRIVATE ${PROJECT_SOURCE
 trackbed_add_gtest(validation_track_calculix LABEL validation SOURCES test_calculix_comparison.cpp
   LIBRARIES trackbed_track)
 target_include_directories(validation_track_calculix PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/track)
+trackbed_add_gtest(validation_track_reflections LABEL validation SOURCES test_heavy_haul_reflections.cpp
+  LIBRARIES trackbed_track TIMEOUT 1800)
+target_include_directories(validation_track_reflections PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/track)
