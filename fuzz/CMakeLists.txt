@@ -1,0 +1,64 @@
+# libFuzzer targets, one per input reader (docs/robustness.md). Built only with
+# -DTRACKBED_BUILD_FUZZERS=ON and clang; scripts/fuzz.sh configures such a build (with
+# -DTRACKBED_SANITIZE=ON for ASan + UBSan) and runs each target.
+#
+# Each target compiles the reader's own sources instead of linking the whole library: the
+# fuzz build then instruments (and compiles) only the code under test, a few files instead
+# of every solver of the project.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "fuzz/: libFuzzer needs clang (CMAKE_CXX_COMPILER=clang++); fuzzers skipped")
+  return()
+endif()
+
+set(FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set(P ${PROJECT_SOURCE_DIR})
+set(COMMON_SOURCES ${P}/common/input_error.cpp ${P}/common/toml_input.cpp)
+
+# trackbed_add_fuzzer(NAME SOURCES ... [LIBRARIES ...])
+function(trackbed_add_fuzzer NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${NAME} ${ARG_SOURCES} ${COMMON_SOURCES})
+  target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(${NAME} SYSTEM PRIVATE ${TOML11_INCLUDE_DIR})
+  # Coverage feedback for every source of the target; a UBSan finding aborts so libFuzzer
+  # records it as a crash instead of printing and going on.
+  target_compile_options(${NAME} PRIVATE -fsanitize=fuzzer -fno-sanitize-recover=all -g)
+  target_link_options(${NAME} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES})
+  set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
+  # Smoke run: every corpus input once (seconds). A crash or sanitizer report fails it.
+  if(TRACKBED_BUILD_TESTS AND EXISTS ${FUZZ_CORPUS_DIR}/${NAME})
+    add_test(NAME ${NAME}_smoke COMMAND ${NAME} -runs=0 -rss_limit_mb=2048 ${FUZZ_CORPUS_DIR}/${NAME})
+    set_tests_properties(${NAME}_smoke PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
+endfunction()
+
+trackbed_add_fuzzer(fuzz_track_description
+  SOURCES fuzz_track_description.cpp ${P}/track/track_description.cpp)
+# clang 14 rejects a lambda capturing a structured binding (allowed from C++20, clang >= 16),
+# which parseVehicle does once; until that loop names its element, the fuzz build compiles
+# a copy with the binding spelled out (the same code otherwise). docs/robustness.md.
+set(VEHICLE_DESCRIPTION_SOURCE ${P}/vehicles/vehicle_description.cpp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VEHICLE_DESCRIPTION_SOURCE})
+file(READ ${VEHICLE_DESCRIPTION_SOURCE} vehicle_text)
+string(REPLACE "for (const auto& [name, b] : links) {"
+  "for (const auto& named_link : links) {\n        const std::string& name = named_link.first;"
+  vehicle_text_clang "${vehicle_text}")
+if(NOT vehicle_text_clang STREQUAL vehicle_text)
+  set(VEHICLE_DESCRIPTION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/vehicle_description_clang14.cpp)
+  file(WRITE ${VEHICLE_DESCRIPTION_SOURCE} "${vehicle_text_clang}")
+endif()
+trackbed_add_fuzzer(fuzz_vehicle_urdf
+  SOURCES fuzz_vehicle_urdf.cpp ${VEHICLE_DESCRIPTION_SOURCE}
+          ${P}/vehicles/urdf_rail_tags.cpp
+  LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model trackbed::tinyxml)
+trackbed_add_fuzzer(fuzz_irregularity_spec
+  SOURCES fuzz_irregularity_spec.cpp ${P}/contact/irregularity.cpp
+          ${P}/contact/irregularity_spectra.cpp ${P}/contact/fft.cpp)
+trackbed_add_fuzzer(fuzz_profile_csv
+  SOURCES fuzz_profile_csv.cpp ${P}/contact/profile_curve.cpp)
+trackbed_add_fuzzer(fuzz_parameter_set
+  SOURCES fuzz_parameter_set.cpp ${P}/framework/run/parameters.cpp)
+trackbed_add_fuzzer(fuzz_reduced_model_cache
+  SOURCES fuzz_reduced_model_cache.cpp ${P}/track/reduced_model_cache.cpp
+  LIBRARIES Eigen3::Eigen)
