@@ -3,6 +3,8 @@
 // symmetric axle, and the probe on a layer interface averaging both sides.
 #include "track/assembly.h"
 #include "track/embankment_mesher.h"
+#include "track/hexahedron_element.h"
+#include "track/isotropic_elasticity.h"
 #include "track/probe_recovery.h"
 #include "track/static_response.h"
 #include "track/track_description.h"
@@ -62,11 +64,34 @@ TEST(TrackMesh, StaticAxleIsInEquilibriumAndSymmetric) {
     const Eigen::VectorXd s = model.probeStressZZ * u;
     EXPECT_LT(s[0], 0.0); // compression under the track
     EXPECT_NEAR(s[1], s[2], 1e-7 * std::fabs(s[1]));
-    // Equilibrium: the fixed base carries the whole load. Reactions = K_full u restricted to
-    // the base, computed from the free part: Σ f_z = 2 P must equal Σ over base of the
-    // vertical internal forces; equivalently the z-force resultant of K u over free DOFs
-    // equals the applied one (checked above) — here check the load resultant itself.
-    EXPECT_NEAR(-f.sum(), 2 * wheel, 1e-6 * wheel); // Hermite weights of uz sum to 1
+    // Equilibrium: the fixed base carries the whole load. The base reactions are the element
+    // forces K_e u_e of the hexahedra touching the base, summed at the base nodes' z DOFs.
+    const DofMap dofs = numberDofs(mesh);
+    std::vector<char> isBase(mesh.nodes.size(), 0);
+    for (int n : mesh.baseNodes) isBase[n] = 1;
+    double reaction = 0.0;
+    for (const auto& h : mesh.hexahedra) {
+        bool touches = false;
+        for (int v : h.nodes) touches = touches || isBase[v];
+        if (!touches) continue;
+        HexNodes xe;
+        Eigen::Matrix<double, 24, 1> ue;
+        for (int a = 0; a < 8; ++a) {
+            xe.row(a) = mesh.nodes[h.nodes[a]].transpose();
+            for (int c = 0; c < 3; ++c) {
+                const int dof = dofs.nodeDofs[h.nodes[a]][c];
+                ue[3 * a + c] = dof < 0 ? 0.0 : u[dof];
+            }
+        }
+        const Eigen::Matrix<double, 24, 1> fe =
+            hexStiffness(xe, isotropicElasticity(layerMaterial(d, h.layer))) * ue;
+        for (int a = 0; a < 8; ++a)
+            if (isBase[h.nodes[a]]) reaction += fe[3 * a + 2];
+    }
+    // K u at the base DOFs is the support's force on the model: upward, equal to the applied
+    // 2P (gravity is not modelled). 1e-6 relative: round-off of the solve and of summing
+    // ~1e3 element forces.
+    EXPECT_NEAR(reaction, 2 * wheel, 1e-6 * wheel);
 }
 
 TEST(TrackMesh, ProbeOnLayerInterfaceAveragesBothSides) {
