@@ -60,9 +60,35 @@ std::vector<int> meshBand(CrossSectionMesh& m, const Band& band, const std::vect
     return current;
 }
 
+// Extends a row of columns (y ascending, symmetric) with graded shoulder columns out to
+// ±outer; the new columns get id −1 (created by meshBand).
+void addShoulders(std::vector<double>& columns, std::vector<int>& ids, double outer, double hFar,
+                  double growth) {
+    assert(columns.size() >= 2);
+    const double inner = columns.back();
+    if (outer <= inner + 1e-9) return;
+    const double start = std::min(hFar, growth * (columns[columns.size() - 1] - columns[columns.size() - 2]));
+    const std::vector<double> right = gradedPoints(inner, outer, start, growth, hFar);
+    std::vector<double> merged;
+    std::vector<int> mergedIds;
+    for (auto it = right.rbegin(); it + 1 != right.rend(); ++it) {
+        merged.push_back(-*it);
+        mergedIds.push_back(-1);
+    }
+    merged.insert(merged.end(), columns.begin(), columns.end());
+    mergedIds.insert(mergedIds.end(), ids.begin(), ids.end());
+    for (size_t i = 1; i < right.size(); ++i) {
+        merged.push_back(right[i]);
+        mergedIds.push_back(-1);
+    }
+    columns = std::move(merged);
+    ids = std::move(mergedIds);
+}
+
 } // namespace
 
 CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
+    assert(!d.layers.empty());
     CrossSectionMesh m;
     const double h = d.mesh.sizeUnderTrack, hFar = d.mesh.sizeFar, g = d.mesh.growth;
     const Layer& ballast = d.layers[0];
@@ -91,26 +117,7 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
             // Inherit the band above's bottom row and add shoulder columns out to this top edge.
             columns = bottomColumns;
             topIds = bottomIds;
-            const double inner = columns.back();
-            if (band.halfTop > inner + 1e-9) {
-                const double start =
-                    std::min(hFar, g * (columns[columns.size() - 1] - columns[columns.size() - 2]));
-                std::vector<double> right = gradedPoints(inner, band.halfTop, start, g, hFar);
-                std::vector<double> merged;
-                std::vector<int> ids;
-                for (auto it = right.rbegin(); it + 1 != right.rend(); ++it) {
-                    merged.push_back(-*it);
-                    ids.push_back(-1);
-                }
-                merged.insert(merged.end(), columns.begin(), columns.end());
-                ids.insert(ids.end(), topIds.begin(), topIds.end());
-                for (size_t i = 1; i < right.size(); ++i) {
-                    merged.push_back(right[i]);
-                    ids.push_back(-1);
-                }
-                columns = merged;
-                topIds = ids;
-            }
+            addShoulders(columns, topIds, band.halfTop, hFar, g);
         }
         std::vector<double> rows =
             k == 0 ? uniformPoints(band.zBottom, band.zTop, h)
@@ -135,25 +142,7 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
         Band band{zTop, zTop - d.foundation.thickness, half, half, kFoundation, half};
         columns = bottomColumns;
         topIds = bottomIds;
-        if (half > columns.back() + 1e-9) {
-            const double start =
-                std::min(hFar, g * (columns[columns.size() - 1] - columns[columns.size() - 2]));
-            std::vector<double> right = gradedPoints(columns.back(), half, start, g, hFar);
-            std::vector<double> merged;
-            std::vector<int> ids;
-            for (auto it = right.rbegin(); it + 1 != right.rend(); ++it) {
-                merged.push_back(-*it);
-                ids.push_back(-1);
-            }
-            merged.insert(merged.end(), columns.begin(), columns.end());
-            ids.insert(ids.end(), topIds.begin(), topIds.end());
-            for (size_t i = 1; i < right.size(); ++i) {
-                merged.push_back(right[i]);
-                ids.push_back(-1);
-            }
-            columns = merged;
-            topIds = ids;
-        }
+        addShoulders(columns, topIds, half, hFar, g);
         std::vector<double> rows = gradedPoints(band.zTop, band.zBottom,
                                                 std::min(hFar, std::max(h, lastRowSize)), g, hFar);
         const size_t firstQuad = m.quads.size();
