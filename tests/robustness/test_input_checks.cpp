@@ -1,0 +1,282 @@
+// The rows of docs/input-checks.md that no test under tests/unit/ covers: each bad value is
+// refused with one InputError naming the file (or "command line"), the key or element, the
+// value and what was expected; through the command line it exits 2 and leaves no output.
+#include "../unit/track/track_text.h"
+#include "robustness_support.h"
+
+#include "common/input_error.h"
+#include "common/toml_input.h"
+#include "contact/irregularity.h"
+#include "contact/profile_curve.h"
+#include "framework/api/parameters.h"
+#include "track/track_description.h"
+#include "vehicles/vehicle_description.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+using namespace trackbed;
+using namespace trackbed::robustness;
+using trackbed::track::testing::heavyHaulText;
+using trackbed::track::testing::withValue;
+
+namespace {
+
+// Calls `f`, expects an InputError whose message holds every fragment.
+void expectInputError(const std::function<void()>& f, const std::vector<std::string>& fragments,
+                      const std::string& what) {
+    try {
+        f();
+        ADD_FAILURE() << what << ": accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        for (const auto& piece : fragments)
+            EXPECT_NE(m.find(piece), std::string::npos) << what << ": '" << piece << "' not in: " << m;
+    }
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::logic_error("fixture: '" + from + "' not found");
+    return text.replace(at, from.size(), to);
+}
+
+std::string dampingTable(const std::string& body) {
+    const std::string t = heavyHaulText();
+    const auto a = t.find("[damping]");
+    const auto b = t.find("\n[", a + 1);
+    return t.substr(0, a) + "[damping]\n" + body + "\n" + (b == std::string::npos ? "" : t.substr(b + 1));
+}
+
+} // namespace
+
+// track/track_description.cpp: the rows tests/unit/track does not cover.
+TEST(InputChecksTrack, EveryRemainingRowNamesFileKeyAndValue) {
+    const std::string good = heavyHaulText();
+    struct Row {
+        std::string text;
+        std::vector<std::string> fragments;
+    };
+    const std::vector<Row> rows = {
+        {replaced(good, "[rail]", "[rails]"), {"t.toml", "rail", "(missing)"}},
+        {withValue(good, "fastener", "spacing", "\"0.6\""), {"t.toml:", "fastener.spacing", "\"0.6\"", "a number"}},
+        {withValue(good, "fastener", "damping_vertical", "-1"), {"fastener.damping_vertical", "-1", ">= 0"}},
+        {withValue(good, "rail", "lateral_position", "nan"), {"rail.lateral_position", "nan", "> 0"}},
+        {withValue(good, "rail", "area", "inf"), {"rail.area", "inf", "> 0"}},
+        {replaced(good, "top_width = 3.60", "#"), {"layers.ballast.top_width", "(missing)", "top layer"}},
+        {withValue(good, "layers.ballast", "slope", "-1"), {"layers.ballast.slope", "-1", ">= 0"}},
+        {withValue(good, "mesh", "growth", "3.5"), {"mesh.growth", "3.5", "[1, 3]"}},
+        {withValue(good, "mesh", "size_far", "0.1"), {"mesh.size_far", "0.1", "size_under_track"}},
+        {withValue(good, "model", "length", "1.2"), {"model.length", "1.2", ">= 4"}},
+        {dampingTable("rayleigh_alpha = 1\nrayleigh_beta = 1e-4\ndamping_ratio = 0.05"), {"damping", "(both forms)"}},
+        {dampingTable(""), {"damping.damping_ratio", "(missing)"}},
+        {dampingTable("frequency_low = 10\nfrequency_high = 5\ndamping_ratio = 0.05"), {"damping.frequency_high", "5", "> frequency_low = 10"}},
+        {dampingTable("frequency_low = 1\nfrequency_high = 5\ndamping_ratio = 1.0"), {"damping.damping_ratio", "1", "[0, 1)"}},
+        {dampingTable("rayleigh_alpha = 1"), {"damping.rayleigh_beta", "(missing)"}},
+        {withValue(good, "boundaries", "fixed_base", "false"), {"boundaries.fixed_base", "false", "only a fixed base"}},
+        {withValue(good, "boundaries", "absorbing_cut_faces", "1"), {"boundaries.absorbing_cut_faces", "1", "true or false"}},
+        {withValue(good, "sleeper", "length", "3.7"), {"sleeper.length", "3.7", "ballast top width 3.6"}},
+        {withValue(good, "rail", "lateral_position", "1.4"), {"rail.lateral_position", "1.4", "half the sleeper length 1.3"}},
+        {withValue(good, "sleeper", "width", "0.6"), {"sleeper.width", "0.6", "fastener spacing 0.6"}},
+        {good + "\n[extra]\nx = 1\n", {"extra", "(unknown key)"}},
+        {good.substr(0, good.size() / 2) + "\n[rail\n", {"t.toml", "TOML syntax error"}},
+    };
+    for (size_t i = 0; i < rows.size(); ++i)
+        expectInputError([&] { track::parseTrackDescription(rows[i].text, "t.toml"); }, rows[i].fragments,
+                         "track row " + std::to_string(i));
+    expectInputError([] { track::readTrackDescription("/nonexistent/t.toml"); },
+                     {"/nonexistent/t.toml", "cannot read file"}, "missing track file");
+}
+
+// contact/irregularity.cpp: the rows tests/unit/contact does not cover.
+TEST(InputChecksIrregularity, EveryRemainingRowNamesKeyAndValue) {
+    const std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
+        {"class = 2.5\n", {"irr.toml:1", "class", "2.5", "an integer"}},
+        {"sato_A = 1e-8\n", {"class", "(missing)"}},
+        {"class = 6\nsato_A = 1e-8\nlambda_switch = 0.05\n", {"lambda_switch", "0.05", "strictly between"}},
+        {"class = 6\nlength = 0\n", {"length", "0", "> 0"}},
+        {"class = 6\ndx = -0.1\n", {"dx", "-0.1", "> 0"}},
+        {"class = 6\nlength = 1e9\ndx = 0.1\n", {"length", "1000000000", "at most 1e9 grid points"}},
+        {"class = 6\nseed = -1\n", {"seed", "-1", "an integer in [0,"}},
+        {"class = 6\ncomponents = \"vertical\"\n", {"components", "an array of strings"}},
+    };
+    for (const auto& [text, fragments] : rows) {
+        expectInputError(
+            [&] {
+                TomlTable t = TomlTable::parseString(text, "irr.toml");
+                contact::readIrregularitySpec(t);
+            },
+            fragments, text);
+    }
+    // The command line names the option, not the TOML key.
+    const std::string dir = scratchDir("irregularity_cli");
+    const Outcome o = runTrackbed("irregularity --class 6 --length 100 --dx 0.7 --seed 1 --out '" + dir + "/i.csv'",
+                                  dir + "/err.txt");
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("--dx"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("0.7"), std::string::npos) << o.err;
+    EXPECT_EQ(listTree(dir), std::vector<std::string>{"err.txt"}) << "a refused run wrote output";
+}
+
+// contact/profile_curve.cpp: every row except the non-monotonic one (tests/unit/contact).
+TEST(InputChecksProfile, EveryRowNamesFileLineAndValue) {
+    const std::string dir = scratchDir("profile");
+    const std::string head = "# test profile\ny_m,z_m\n";
+    const std::string rows4 = "-0.02,0\n-0.01,0.0001\n0,0.0002\n0.01,0.0001\n";
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"# only\ny_m;z_m\n" + rows4, {":2", "header", "y_m,z_m"}},
+        {"# c\ny_m,dr_m\n" + rows4, {":2", "header", "\"y_m,dr_m\"", "y_m,z_m"}},
+        {head + "-0.02,0,1\n", {":3", "row", "two comma-separated numbers"}},
+        {head + "-0.02,abc\n", {":3", "z_m", "\"abc\"", "a number in metres"}},
+        {head + "-0.02,1e999\n", {":3", "z_m", "\"1e999\""}},
+        {head + "nan,0\n", {":3", "y_m", "\"nan\""}},
+        {head + "-0.02,0\n-0.01,0\n0,0\n", {"rows", "3", "at least 4 profile points"}},
+        {"", {"rows", "0", "at least 4"}},
+    };
+    for (size_t i = 0; i < cases.size(); ++i) {
+        const std::string path = dir + "/p" + std::to_string(i) + ".csv";
+        writeText(path, cases[i].first);
+        auto fragments = cases[i].second;
+        fragments.push_back(path);
+        expectInputError([&] { contact::ProfileCurve::readCsv(path, "z_m"); }, fragments,
+                         "profile case " + std::to_string(i));
+    }
+    expectInputError([&] { contact::ProfileCurve::readCsv(dir + "/missing.csv", "z_m"); },
+                     {dir + "/missing.csv", "a readable profile file"}, "missing profile");
+}
+
+// vehicles/urdf_rail_tags.cpp and vehicle_description.cpp: rows tests/unit/vehicles does not
+// cover, derived from the shipped 30 t wagon.
+TEST(InputChecksVehicle, EveryRemainingRowNamesFileElementAndValue) {
+    const std::string good = readText(std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-30t.urdf");
+    ASSERT_NO_THROW(vehicles::parseVehicle(good, "v.urdf"));
+    const auto vehicleTag = good.find("<rail:vehicle");
+    ASSERT_NE(vehicleTag, std::string::npos);
+    auto withAttribute = [&](const std::string& tagStart, const std::string& attr, const std::string& value) {
+        std::string t = good;
+        const auto at = t.find(tagStart);
+        const auto a = t.find(attr + "=\"", at);
+        const auto q = t.find('"', a + attr.size() + 2);
+        return t.replace(a + attr.size() + 2, q - (a + attr.size() + 2), value);
+    };
+    const std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
+        {good.substr(0, good.size() / 2), {"v.urdf", "XML", "well-formed XML"}},
+        {"<?xml version=\"1.0\"?>\n<robots/>\n", {"root element", "robots", "<robot>"}},
+        {withAttribute("<rail:vehicle", "type", "tender"), {"<rail:vehicle>", "type", "tender", "trailer or motor"}},
+        {withAttribute("<rail:vehicle", "axle_load_t", "thirty"), {"axle_load_t", "\"thirty\"", "a number"}},
+        {withAttribute("<rail:vehicle", "length", "-13"), {"length", "-13", "a positive number"}},
+        {withAttribute("<rail:wheelset", "radius", "0"), {"rail:wheelset", "radius", "a positive number"}},
+        {withAttribute("<rail:wheelset", "profile", ""), {"profile", "a profile name"}},
+        {withAttribute("<rail:suspension", "stage", "tertiary"), {"stage", "tertiary", "primary or secondary"}},
+        {withAttribute("<rail:suspension", "at", "1 2"), {"at", "\"1 2\"", "three numbers"}},
+        {withAttribute("<rail:suspension", "kz", "0"), {"kz", "0", "positive vertical stiffness"}},
+        {withAttribute("<rail:suspension", "cx", "-5"), {"cx", "-5", ">= 0"}},
+        {withAttribute("<rail:suspension", "parent", "nobody"), {"parent", "\"nobody\"", "body link"}},
+        {replaced(good, "<rail:vehicle", "<rail:vehicle color=\"red\""), {"color", "no such attribute"}},
+        {replaced(good, "<rail:vehicle", "<rail:wagon/>\n<rail:vehicle"), {"rail:wagon", "unknown element"}},
+        {replaced(good, "<rail:vehicle", "<rail:vehicle type=\"trailer\" axle_load_t=\"30\" length=\"13.65\" "
+                                         "fixed_axle_spacing=\"1.86\" bogie_centre_distance=\"9.926\"/>\n<rail:vehicle"),
+         {"a second <rail:vehicle>", "exactly one"}},
+    };
+    for (size_t i = 0; i < rows.size(); ++i)
+        expectInputError([&] { vehicles::parseVehicle(rows[i].first, "v.urdf"); }, rows[i].second,
+                         "vehicle row " + std::to_string(i));
+}
+
+// framework/run/parameters.cpp: rows tests/unit/framework does not cover.
+TEST(InputChecksParameters, EveryRemainingRowNamesSourceKeyAndValue) {
+    using T = ParameterSpec::Type;
+    ParameterSet p({{"speeds", T::NumberList, "5", 1, 120, {}, ""},
+                    {"cars", T::Integer, "1", 1, 20, {}, ""},
+                    {"irregularity", T::Boolean, "true", 0, 0, {}, ""},
+                    {"sato_A", T::Number, "0", 0, 1e-5, {}, ""}});
+    const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> rows = {
+        {"speeds", "", {"src", "speeds", "\"\"", "comma-separated list"}},
+        {"speeds", "5,,6", {"speeds", "\"\"", "comma-separated list"}},
+        {"speeds", "nan", {"speeds", "\"nan\""}},
+        {"cars", "30", {"cars", "30", "an integer in [1, 20]"}},
+        {"cars", "1e400", {"cars", "\"1e400\"", "an integer"}},
+        {"irregularity", "yes", {"irregularity", "\"yes\"", "true or false"}},
+        {"sato_A", "1e-3", {"sato_A", "1e-3", "[0, 1e-05]"}},
+        {"sato_A", "inf", {"sato_A", "\"inf\"", "a number"}},
+        {"Speeds", "5", {"src", "Speeds", "(unknown parameter)", "one of: speeds, cars"}},
+    };
+    for (const auto& [key, value, fragments] : rows)
+        expectInputError([&] { p.set(key, value, "src"); }, fragments, key + "=" + value);
+    // A bad default is the scenario's fault, caught when its parameters are declared.
+    expectInputError([] { ParameterSet({{"x", T::Number, "abc", 0, 1, {}, ""}}); },
+                     {"default of scenario parameter", "x", "\"abc\""}, "bad default");
+}
+
+// framework/cli/run_command.cpp: parameter files and --set through `trackbed run`. Each bad
+// input exits 2 with one message, before any case runs, and leaves the output folder as it was.
+TEST(InputChecksRun, BadParameterFileOrSetExits2AndWritesNothing) {
+    const std::string dir = scratchDir("run_bad_input");
+    struct Row {
+        std::string tag, paramsText, extraArgs;
+        std::vector<std::string> fragments;
+    };
+    const std::vector<Row> rows = {
+        {"unknown_key", "speedz = [50]\n", "", {"p.toml:1", "speedz", "(unknown key)"}},
+        {"wrong_type", "speeds = \"50\"\n", "", {"p.toml:1", "speeds", "an array of numbers"}},
+        {"out_of_range", "speeds = [50, 500]\n", "", {"p.toml:1", "speeds", "500", "[1, 120]"}},
+        {"bad_boolean", "irregularity = 0\n", "", {"p.toml:1", "irregularity", "true or false"}},
+        {"syntax", "speeds = [50,\n", "", {"p.toml", "TOML syntax error"}},
+        {"set_without_equals", "", "--set cars", {"command line", "--set", "\"cars\"", "key=value"}},
+        {"set_unknown", "", "--set car=1", {"command line", "car", "(unknown parameter)"}},
+        {"set_bad_integer", "", "--set cars=1.5", {"cars", "\"1.5\"", "an integer"}},
+        {"missing_track", "", "--set track=no-such-track", {"track", "\"no-such-track\"", "an existing file"}},
+        {"missing_params_file", "", "--params /nonexistent/p.toml", {"/nonexistent/p.toml", "cannot read file"}},
+    };
+    for (const Row& r : rows) {
+        const std::string params = dir + "/" + r.tag + "/p.toml";
+        std::filesystem::create_directories(dir + "/" + r.tag);
+        std::string args = "run heavy-haul-study --quiet --out '" + dir + "/" + r.tag + "/out' " + r.extraArgs;
+        if (!r.paramsText.empty()) {
+            writeText(params, r.paramsText);
+            args += " --params '" + params + "'";
+        }
+        const Outcome o = runTrackbed(args, dir + "/" + r.tag + "/err.txt");
+        EXPECT_EQ(o.exitCode, 2) << r.tag << ": " << o.err;
+        for (const auto& f : r.fragments)
+            EXPECT_NE(o.err.find(f), std::string::npos) << r.tag << ": '" << f << "' not in: " << o.err;
+        EXPECT_FALSE(std::filesystem::exists(dir + "/" + r.tag + "/out")) << r.tag << ": output folder created";
+    }
+}
+
+// A bad track file is found while the track model is prepared, i.e. inside the sweep: the
+// run must still exit 2 and leave no output folder behind, and an existing folder unchanged.
+TEST(InputChecksRun, BadTrackFileExits2AndLeavesTheOutputFolderAsItWas) {
+    const std::string dir = scratchDir("run_bad_track");
+    const std::string track = dir + "/bad-track.toml";
+    writeText(track, withValue(readText(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml"),
+                               "fastener", "spacing", "-0.6"));
+    const std::string args = "run heavy-haul-study --quiet --set cars=1 --set axle_loads=30 --set speeds=50 "
+                             "--set irregularity=false --set track='" + track + "'";
+    // 1. No folder before: none after.
+    Outcome o = runTrackbed(args + " --out '" + dir + "/new'", dir + "/err1.txt");
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find(track), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("fastener.spacing"), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("-0.6"), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/new")) << "a refused run created its output folder";
+    // 2. A folder with earlier results: exactly the same files after.
+    std::filesystem::create_directories(dir + "/old/30t_5kmh");
+    writeText(dir + "/old/30t_5kmh/summary.json", "{}\n");
+    writeText(dir + "/old/summary.json", "{}\n");
+    const auto before = listTree(dir + "/old");
+    o = runTrackbed(args + " --out '" + dir + "/old'", dir + "/err2.txt");
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_EQ(listTree(dir + "/old"), before);
+    EXPECT_EQ(readText(dir + "/old/summary.json"), "{}\n");
+}
+
+// The same case twice in one sweep would have two workers write one folder.
+TEST(InputChecksRun, RepeatedSweepValuesAreRefused) {
+    const std::string dir = scratchDir("run_repeated");
+    const Outcome o = runTrackbed(tinyRunArgs(dir + "/out", "--set speeds=50,50 --jobs 2"), dir + "/err.txt");
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("speeds"), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}

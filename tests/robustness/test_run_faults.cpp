@@ -1,0 +1,78 @@
+// Numerical faults in a sweep (label validation: coupled runs of ~20 s each). A case that
+// diverges stops with what went wrong, when (t) and where (x or wheel); the sweep runs the
+// other cases, exits 1, and its summary.json marks the failed case with that message.
+#include "../unit/track/track_text.h"
+#include "robustness_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <regex>
+
+using namespace trackbed::robustness;
+using trackbed::track::testing::withValue;
+
+namespace {
+
+// Runs the tiny sweep with speeds 5 (quasi-static reference: no time integration, so it
+// cannot diverge) and `fastSpeed`; returns the sweep summary.
+nlohmann::json runTwoCaseSweep(const std::string& dir, const std::string& extra, Outcome& o) {
+    o = runTrackbed(tinyRunArgs(dir + "/out", "--jobs 1 " + extra), dir + "/err.txt");
+    const std::string text = readText(dir + "/out/summary.json");
+    return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
+}
+
+// The failed case: status "failed", a message with what/when/where; the other case ran.
+void expectOneFailedCaseWithItsMessage(const nlohmann::json& summary, const Outcome& o,
+                                       const std::string& dir, const std::string& failedId) {
+    EXPECT_EQ(o.exitCode, 1) << o.err;
+    ASSERT_TRUE(summary.contains("cases")) << o.err;
+    ASSERT_EQ(summary["cases"].size(), 2u);
+    for (const auto& c : summary["cases"]) {
+        const std::string id = c["id"];
+        if (id == failedId) {
+            EXPECT_EQ(c["status"], "failed");
+            const std::string message = c.value("error", "");
+            // when: a time; where: a position or a wheel.
+            EXPECT_TRUE(std::regex_search(message, std::regex("t = [0-9.e+-]+ s"))) << message;
+            EXPECT_TRUE(std::regex_search(message, std::regex("x = [0-9.e+-]+ m|wheel"))) << message;
+            EXPECT_NE(o.err.find(message), std::string::npos) << "the message is printed too: " << o.err;
+            EXPECT_FALSE(std::filesystem::exists(dir + "/out/" + id)) << "a failed case left a folder";
+            EXPECT_FALSE(std::filesystem::exists(dir + "/out/" + id + ".partial"));
+        } else {
+            EXPECT_EQ(c["status"], "ok") << c.dump();
+            EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + id + "/summary.json"));
+        }
+    }
+}
+
+} // namespace
+
+// A time step 50 times the default makes the explicit integration unstable.
+TEST(RunFaults, TooLargeTimeStepStopsThatCaseOnly) {
+    const std::string dir = scratchDir("fault_time_step");
+    Outcome o;
+    const auto summary = runTwoCaseSweep(dir, "--set speeds=5,100 --set time_step=5e-3", o);
+    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh");
+}
+
+// A fastener stiffness typed 1000 times too large (120e9 instead of 120e6 N/m).
+TEST(RunFaults, FastenerStiffnessTypoStopsThatCaseOnly) {
+    const std::string dir = scratchDir("fault_fastener");
+    const std::string track = dir + "/stiff-track.toml";
+    writeText(track, withValue(readText(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml"),
+                               "fastener", "stiffness_vertical", "120e9"));
+    Outcome o;
+    const auto summary = runTwoCaseSweep(dir, "--set speeds=5,100 --set track='" + track + "'", o);
+    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh");
+}
+
+// Rails far rougher than any class (the largest Sato coefficient the scenario allows, FRA
+// class 1) at the top speed: the wheels jump off the rails.
+TEST(RunFaults, WheelLeavingTheRailStopsThatCaseOnly) {
+    const std::string dir = scratchDir("fault_contact");
+    Outcome o;
+    const auto summary = runTwoCaseSweep(
+        dir, "--set speeds=5,120 --set irregularity=true --set fra_class=1 --set sato_A=1e-5", o);
+    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_120kmh_seed1");
+}
