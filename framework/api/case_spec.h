@@ -39,6 +39,8 @@ struct CaseSpec {
     std::vector<ProbeSpec> probes;
     double outputRateHz = 1000.0;
     double timeStep = 0.0;        ///< 0: the run loop's default
+    /// true: the track's reduced damping is used as modal (diagonal) damping only.
+    bool modalTrackDamping = false;
     /// true: move the static loads along the track instead of integrating in time
     /// (used for the 5 km/h reference when it is shown equivalent).
     bool quasiStatic = false;

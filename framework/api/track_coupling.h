@@ -26,6 +26,8 @@ struct CouplingSetup {
     IrregularitySettings irregularity;
     std::vector<ProbeSpec> probes;
     double speed = 0.0;                 ///< m/s
+    /// Use only the diagonal of the reduced track damping (faster; see the coupling's docs).
+    bool modalDamping = false;
 };
 
 /// One output sample: probe values and wheel–rail forces at a time.
@@ -62,6 +64,8 @@ public:
     /// Probe descriptions after placement (x resolved), and a hash of the track model used.
     virtual std::vector<ProbeSpec> probes() const = 0;
     virtual std::string trackModelHash() const = 0;
+    /// A JSON object describing the track model used (sizes, method, where it came from).
+    virtual std::string modelSummaryJson() const = 0;
     /// Track x range where the FE model lies (the train must cross it).
     virtual double trackStart() const = 0;
     virtual double trackEnd() const = 0;

@@ -53,6 +53,7 @@ nlohmann::json summaryJson(const CaseSpec& spec, const std::vector<ProbeSpec>& p
     j["vehicle"] = spec.vehicleFile;
     j["track"] = spec.trackFile;
     j["method"] = method;
+    j["track_damping"] = spec.modalTrackDamping ? "modal" : "full";
     nlohmann::json irr;
     irr["enabled"] = spec.irregularity.enabled;
     if (spec.irregularity.enabled) {
@@ -161,6 +162,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         setup.irregularity = spec.irregularity;
         setup.probes = spec.probes;
         setup.speed = speed;
+        setup.modalDamping = spec.modalTrackDamping;
         coupling->prepare(setup);
         const std::vector<ProbeSpec> probes = coupling->probes();
         double probeXMax = coupling->trackStart();
@@ -283,8 +285,11 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         histories.close();
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-        const nlohmann::json summary = summaryJson(spec, probes, maxima, coupling->trackModelHash(),
-                                                   wall, simulated, steps, method);
+        nlohmann::json summary = summaryJson(spec, probes, maxima, coupling->trackModelHash(),
+                                             wall, simulated, steps, method);
+        summary["track_model"] = nlohmann::json::parse(coupling->modelSummaryJson());
+        summary["track_model"].erase("origin"); // differs between a first run and a rerun
+        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 1e-4;
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");
         output.commit();

@@ -16,7 +16,7 @@ double CoupledTrack::blendWeight(double x) const {
 }
 
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
-                                 double blendLength) {
+                                 double blendLength, bool modalDamping) {
     CoupledTrack ct;
     ct.reduced = reduced;
     const track::ReducedModel& rm = *reduced;
@@ -27,6 +27,7 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
     ct.blendLength = blendLength;
     ct.omegaSquaredDynamic = rm.omegaSquared.head(nd);
     ct.dampingDiagonal = rm.damping.diagonal();
+    ct.modalDamping = modalDamping || rm.dampingIsDiagonal;
 
     int offset = 0;
     for (int r = 0; r < 2; ++r) {
@@ -37,18 +38,18 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
             rows.row(2 * k) = rail.uzRows.row(k);
             rows.row(2 * k + 1) = rail.thetaYRows.row(k);
         }
-        ct.railNodeRowsDynamic[r] = rows.leftCols(nd);
+        ct.railNodeColsDynamic[r] = rows.leftCols(nd).transpose();
         Eigen::MatrixXd qs = rows.rightCols(nq);
         for (int i = 0; i < nq; ++i) qs.col(i) /= std::sqrt(rm.omegaSquared[nd + i]);
-        ct.railNodeRowsQuasiStatic[r] = qs;
+        ct.railNodeColsQuasiStatic[r] = qs.transpose();
         ct.railOffset[r] = offset;
         offset += 2 * nodes;
     }
     // Quasi-static compliance R = U Λ⁻¹ Uᵀ over the rail-node DOFs of both rails.
-    Eigen::MatrixXd U(offset, nq);
-    U.topRows(ct.railNodeRowsQuasiStatic[0].rows()) = ct.railNodeRowsQuasiStatic[0];
-    U.bottomRows(ct.railNodeRowsQuasiStatic[1].rows()) = ct.railNodeRowsQuasiStatic[1];
-    ct.railNodeCompliance.noalias() = U * U.transpose();
+    Eigen::MatrixXd U(nq, offset);
+    U.leftCols(ct.railNodeColsQuasiStatic[0].cols()) = ct.railNodeColsQuasiStatic[0];
+    U.rightCols(ct.railNodeColsQuasiStatic[1].cols()) = ct.railNodeColsQuasiStatic[1];
+    ct.railNodeCompliance.noalias() = U.transpose() * U;
 
     ct.sectionStart = std::max(rm.railStart(0), rm.railStart(1));
     ct.sectionEnd = std::min(rm.railEnd(0), rm.railEnd(1));

@@ -30,10 +30,13 @@ struct EquivalentTrack {
 struct CoupledTrack {
     std::shared_ptr<const track::ReducedModel> reduced;
     int dynamicCount = 0;
-    /// Per rail: rows 2k and 2k+1 = uz and θy of rail node k over the dynamic coordinates.
-    std::array<Eigen::MatrixXd, 2> railNodeRowsDynamic;
-    /// Per rail: the same rows over the quasi-static coordinates, scaled by 1/ω.
-    std::array<Eigen::MatrixXd, 2> railNodeRowsQuasiStatic;
+    /// Per rail: columns 2k and 2k+1 = uz and θy of rail node k over the dynamic coordinates
+    /// (stored as columns so each node's row of Φ is contiguous in memory).
+    std::array<Eigen::MatrixXd, 2> railNodeColsDynamic;
+    /// Per rail: the same over the quasi-static coordinates, scaled by 1/ω.
+    std::array<Eigen::MatrixXd, 2> railNodeColsQuasiStatic;
+    /// true: only the diagonal of the reduced damping is used (see prepareCoupledTrack).
+    bool modalDamping = false;
     /// Quasi-static compliance between rail-node DOFs (uz, θy of both rails), m/N:
     /// index of (rail r, node k, component c) is offset[r] + 2k + c.
     Eigen::MatrixXd railNodeCompliance;
@@ -50,8 +53,11 @@ struct CoupledTrack {
 };
 
 /// Builds the run-time data; `dynamicCount` must be ≤ reduced.dynamicCount.
+/// `modalDamping`: drop the off-diagonal terms of the reduced damping (the coupling through
+/// fastener dampers and boundary dashpots); cost per evaluation then falls from O(nd²) to
+/// O(nd). Its effect on the probe maxima is measured in tests/validation/coupled.
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
-                                 double blendLength);
+                                 double blendLength, bool modalDamping);
 
 /// Irregularity the wheels see: vertical (m, rail top higher = positive) per rail at x.
 using VerticalIrregularity = std::function<double(int rail, double x)>;

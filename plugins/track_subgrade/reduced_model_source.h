@@ -1,10 +1,15 @@
 // Where the coupled run gets its reduced track model: the on-disk cache when the track
-// description, the mesh settings, the probes and the reduction settings are unchanged,
-// otherwise a new build (mesh, assembly, reduction) that is then cached.
+// description, the probes and the reduction settings are unchanged (same hash), otherwise a
+// new build (mesh, assembly, reduction) that is then cached. A cache file that is missing,
+// truncated, of another format version or for other inputs is rebuilt, never used
+// (track/reduced_model_cache.h).
 #pragma once
 
 #include "framework/api/case_spec.h"
+#include "track/full_model.h"
+#include "track/model_reduction.h"
 #include "track/reduced_model.h"
+#include "track/track_description.h"
 
 #include <memory>
 #include <string>
@@ -12,7 +17,26 @@
 
 namespace trackbed::track_subgrade {
 
+/// Probes placed on the model: x < 0 means mid-length.
+std::vector<track::ProbePoint> placeProbes(const track::TrackDescription& desc,
+                                           const std::vector<ProbeSpec>& probes);
+
+/// FullModel::definition of buildFullModel(desc, probes), without meshing (so the cache can
+/// be checked first). tests/unit/coupling checks it equals the assembled model's.
+std::string fullModelDefinition(const track::TrackDescription& desc,
+                                const std::vector<track::ProbePoint>& probes);
+
+/// The reduction settings of coupled runs (the reduction's defaults).
+track::ReductionSettings couplingReductionSettings();
+
+/// What happened: "cache hit", or the reason of the miss and the build time.
+struct ReducedModelOrigin {
+    std::string cacheFile;
+    std::string how;
+};
+
 std::shared_ptr<const track::ReducedModel> loadOrBuildReducedModel(
-    const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir);
+    const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir,
+    ReducedModelOrigin* origin = nullptr);
 
 } // namespace trackbed::track_subgrade

@@ -23,9 +23,12 @@ constexpr double kDerailmentLateral = 0.03;
 
 void TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     setup_ = setup;
+    ReducedModelOrigin origin;
     std::shared_ptr<const track::ReducedModel> reduced =
-        loadOrBuildReducedModel(setup.trackFile, setup.probes, setup.cacheDir);
-    track_ = std::make_shared<CoupledTrack>(prepareCoupledTrack(reduced, kBlendLength));
+        loadOrBuildReducedModel(setup.trackFile, setup.probes, setup.cacheDir, &origin);
+    origin_ = origin.how;
+    track_ = std::make_shared<CoupledTrack>(
+        prepareCoupledTrack(reduced, kBlendLength, setup.modalDamping));
     const auto& rm = *reduced;
     const int nd = rm.dynamicCount, nq = rm.size() - nd;
     probeStressQuasiStatic_ = rm.probeStressZZRows.rightCols(nq);
@@ -90,7 +93,7 @@ void TrackSubgradeCoupling::initialize(SimTK::State& state) const {
 
 void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
     ContactEvaluation e;
-    force_->evaluate(state, e);
+    force_->evaluate(state, e, true);
     const auto& rm = *track_->reduced;
     const int nd = track_->dynamicCount;
     const Eigen::VectorXd sigma = rm.probeStressZZRows.leftCols(nd) * e.qd +
@@ -180,5 +183,20 @@ std::vector<ProbeSpec> TrackSubgradeCoupling::probes() const {
 }
 
 std::string TrackSubgradeCoupling::trackModelHash() const { return track_->reduced->hash; }
+
+std::string TrackSubgradeCoupling::modelSummaryJson() const {
+    const auto& rm = *track_->reduced;
+    std::ostringstream j;
+    j.precision(10);
+    j << "{\"reduced_size\": " << rm.size() << ", \"dynamic_coordinates\": " << rm.dynamicCount
+      << ", \"max_dynamic_frequency_Hz\": "
+      << (rm.dynamicCount > 0 ? std::sqrt(rm.omegaSquared[rm.dynamicCount - 1]) / (2 * M_PI) : 0.0)
+      << ", \"section_start_m\": " << track_->sectionStart << ", \"section_end_m\": " << track_->sectionEnd
+      << ", \"blend_length_m\": " << track_->blendLength
+      << ", \"equivalent_track\": {\"stiffness_N_m\": " << track_->equivalent.stiffness
+      << ", \"mass_kg\": " << track_->equivalent.mass << ", \"damping_N_s_m\": " << track_->equivalent.damping
+      << "}, \"method\": \"" << rm.method << "\", \"origin\": \"" << origin_ << "\"}";
+    return j.str();
+}
 
 } // namespace trackbed::track_subgrade

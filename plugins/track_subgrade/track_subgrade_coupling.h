@@ -28,11 +28,13 @@ public:
                              std::vector<double>& uz) const override;
     std::vector<ProbeSpec> probes() const override;
     std::string trackModelHash() const override;
+    std::string modelSummaryJson() const override;
     double trackStart() const override { return track_->sectionStart; }
     double trackEnd() const override { return track_->sectionEnd; }
 
 private:
     CouplingSetup setup_;
+    std::string origin_; ///< how the reduced model was obtained (cache hit, built in … s)
     std::shared_ptr<const CoupledTrack> track_;
     const vehicles::TrainModel* train_ = nullptr;
     TrackSubgradeForce* force_ = nullptr; // owned by the Simbody force subsystem

@@ -20,7 +20,8 @@ void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
     zStart_ = state.allocateZ(subsystem_, z);
 }
 
-void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e) const {
+void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e,
+                                  bool forOutput) const {
     const CoupledTrack& ct = *track_;
     const int nw = wheelCount();
     const SimTK::Vector& z = state.getZ(subsystem_);
@@ -54,10 +55,10 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         double railDynamic = 0.0;
         if (s > 0.0) {
             node[j] = ct.hermite(w.rail, p[0], weights[j].data());
-            const Eigen::MatrixXd& rows = ct.railNodeRowsDynamic[w.rail];
+            const Eigen::MatrixXd& cols = ct.railNodeColsDynamic[w.rail];
             for (int c = 0; c < 4; ++c) {
                 const int r = 2 * node[j] + c; // (uz_k, θy_k, uz_k+1, θy_k+1)
-                railDynamic += weights[j][c] * rows.row(r).dot(e.qd);
+                railDynamic += weights[j][c] * cols.col(r).dot(e.qd);
             }
             onModel.push_back(j);
         }
@@ -108,18 +109,18 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     for (int j : onModel) {
         const double f = -e.blend[j] * P[j];
         if (f == 0.0) continue;
-        const Eigen::MatrixXd& rows = ct.railNodeRowsDynamic[wheels_[j].rail];
-        const Eigen::MatrixXd& rowsQ = ct.railNodeRowsQuasiStatic[wheels_[j].rail];
+        const Eigen::MatrixXd& cols = ct.railNodeColsDynamic[wheels_[j].rail];
+        const Eigen::MatrixXd& colsQ = ct.railNodeColsQuasiStatic[wheels_[j].rail];
         for (int c = 0; c < 4; ++c) {
             const int r = 2 * node[j] + c;
-            e.generalizedDynamic.noalias() += (f * weights[j][c]) * rows.row(r).transpose();
-            e.generalizedQuasiStatic.noalias() += (f * weights[j][c]) * rowsQ.row(r).transpose();
+            e.generalizedDynamic.noalias() += (f * weights[j][c]) * cols.col(r);
+            if (forOutput) e.generalizedQuasiStatic.noalias() += (f * weights[j][c]) * colsQ.col(r);
         }
     }
 
     // 5. Accelerations of the dynamic coordinates: q̈ = g − D q̇ − Ω² q.
     const auto& rm = *ct.reduced;
-    if (rm.dampingIsDiagonal) {
+    if (ct.modalDamping) {
         e.ad = e.generalizedDynamic - ct.dampingDiagonal.cwiseProduct(e.vd) -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     } else {

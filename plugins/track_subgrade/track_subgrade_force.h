@@ -53,8 +53,9 @@ public:
     void realizeTopology(SimTK::State& state) const override;
 
     /// Computes loads and state derivatives without touching the state (const, reentrant
-    /// apart from the solver's warm start).
-    void evaluate(const SimTK::State& state, ContactEvaluation& out) const;
+    /// apart from the solver's warm start). `forOutput`: also the quasi-static generalized
+    /// loads, which only the probe recovery needs.
+    void evaluate(const SimTK::State& state, ContactEvaluation& out, bool forOutput = false) const;
 
     int wheelCount() const { return static_cast<int>(wheels_.size()); }
     const std::vector<WheelContact>& wheels() const { return wheels_; }

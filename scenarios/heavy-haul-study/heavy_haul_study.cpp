@@ -73,6 +73,8 @@ public:
             {"sato_A", T::Number, "4.15e-8", 0, 1e-5, {}, "Sato short-wave coefficient (m²·rad/m)"},
             {"static_method", T::String, "quasi-static", 0, 0, {"quasi-static", "dynamic"},
              "how the static-reference run is computed"},
+            {"track_damping", T::String, "full", 0, 0, {"full", "modal"},
+             "full: reduced damping matrix as projected; modal: its diagonal only (faster)"},
             {"time_step", T::Number, "1e-4", 1e-6, 1e-2, {}, "integration step (s)"},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
         };
@@ -118,6 +120,7 @@ public:
                     c.trackFile = track;
                     c.probes = probes;
                     c.timeStep = p.number("time_step");
+                    c.modalTrackDamping = p.string("track_damping") == "modal";
                     c.outputRateHz = p.number("output_rate_hz");
                     c.irregularity.enabled = !reference && p.boolean("irregularity");
                     c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));

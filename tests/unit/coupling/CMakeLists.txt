@@ -1,2 +1,4 @@
 trackbed_add_gtest(test_coupling_wheel_load_solver LABEL unit SOURCES test_wheel_load_solver.cpp
   LIBRARIES trackbed_track_subgrade_core)
+trackbed_add_gtest(test_coupling_reduced_model_source LABEL unit SOURCES test_reduced_model_source.cpp
+  LIBRARIES trackbed_track_subgrade_core)
