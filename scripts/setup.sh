@@ -1,6 +1,7 @@
 #!/bin/sh
 # Installs every Debian package trackbed needs. Idempotent: does nothing when all are present.
 # Run as root (or with sudo). Usage: scripts/setup.sh
+# clang-14, libclang-rt-14-dev (libFuzzer, sanitizer runtimes) and llvm-14 serve scripts/fuzz.sh only.
 set -eu
 
 PACKAGES="build-essential cmake ccache pkg-config git
@@ -8,7 +9,8 @@ libsimbody-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev
 libeigen3-dev libsuitesparse-dev libspectra-dev libopenblas0-pthread libopenblas-pthread-dev
 libcli11-dev libtoml11-dev nlohmann-json3-dev
 libgtest-dev libgmock-dev libbenchmark-dev
-gnuplot-nox calculix-ccx"
+gnuplot-nox calculix-ccx
+clang-14 libclang-rt-14-dev llvm-14"
 
 missing=""
 for p in $PACKAGES; do

@@ -53,18 +53,25 @@ TEST(RunFaults, TooLargeTimeStepStopsThatCaseOnly) {
     const std::string dir = scratchDir("fault_time_step");
     Outcome o;
     const auto summary = runTwoCaseSweep(dir, "--set speeds=5,100 --set time_step=5e-3", o);
-    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh");
+    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh_seed1");
 }
 
-// A fastener stiffness typed 1000 times too large (120e9 instead of 120e6 N/m).
-TEST(RunFaults, FastenerStiffnessTypoStopsThatCaseOnly) {
+// A fastener stiffness typed 1000 times too large (120e9 instead of 120e6 N/m). The quasi-
+// static split keeps such a stiff track stable, so the typo cannot be left to divergence:
+// either the reader refuses the implausible value (exit 2, naming the key) or the case fails
+// with its message. Silently finishing with a 1000x stiffer track is the failure.
+TEST(RunFaults, FastenerStiffnessTypoIsRefusedOrStopsThatCase) {
     const std::string dir = scratchDir("fault_fastener");
     const std::string track = dir + "/stiff-track.toml";
     writeText(track, withValue(readText(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml"),
                                "fastener", "stiffness_vertical", "120e9"));
     Outcome o;
     const auto summary = runTwoCaseSweep(dir, "--set speeds=5,100 --set track='" + track + "'", o);
-    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh");
+    if (o.exitCode == 2) {
+        EXPECT_NE(o.err.find("fastener.stiffness_vertical"), std::string::npos) << o.err;
+        return;
+    }
+    expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh_seed1");
 }
 
 // Rails far rougher than any class (the largest Sato coefficient the scenario allows, FRA
