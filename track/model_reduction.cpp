@@ -25,7 +25,7 @@ double secondsSince(Clock::time_point t0) {
 }
 
 // Bumped whenever the algorithm or the ReducedModel layout changes, so old caches miss.
-constexpr const char* reductionFormat = "trackbed-reduction-ldr-1";
+constexpr const char* reductionFormat = "trackbed-reduction-ldr-2";
 
 // Columns per sparse-times-dense product: bounds the temporaries to n × 256.
 constexpr Eigen::Index chunkColumns = 256;
@@ -117,7 +117,9 @@ std::string ReductionSettings::describe() const {
     s.precision(17);
     s << "krylovBlocks=" << krylovBlocks << "\nkrylovBlockSize=" << krylovBlockSize
       << "\ndeflationTolerance=" << deflationTolerance << "\ndynamicCutoffHz=" << dynamicCutoffHz
-      << "\n";
+      << "\nshiftFrequenciesHz=";
+    for (double f : shiftFrequenciesHz) s << f << " ";
+    s << "\n";
     return s.str();
 }
 
@@ -189,87 +191,125 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         throw NumericalError("reduceModel: the static responses to rail-node loads are "
                              "numerically dependent (mass Gram not positive definite)");
 
-    // 2. Krylov blocks.
+    // 2. Krylov blocks, at each shift σ_j = (2π f_j)²: X ← (K − σ_j M)⁻¹ M X. Shift 0 is the
+    //    classical load-dependent Ritz sequence; shifts inside the band make the basis
+    //    reproduce the frequency response there (rational Krylov: Ruhe 1994), which shift 0
+    //    alone approaches only slowly when the spectrum below the band is dense.
     std::vector<Eigen::MatrixXd> Z;
+    std::vector<double> shifts = settings.shiftFrequenciesHz;
+    if (shifts.empty()) shifts.push_back(0.0);
     if (settings.krylovBlocks > 0 && settings.krylovBlockSize > 0) {
         // Start: the lowest Ritz vectors of the static block (most of the dynamic content).
         Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(K00, G0);
         if (ritz0.info() != Eigen::Success)
             throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
         const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, m0);
-        Eigen::MatrixXd start = X0 * ritz0.eigenvectors().leftCols(b0);
-        for (int block = 0; block < settings.krylovBlocks; ++block) {
-            Eigen::MatrixXd MS(n, start.cols());
-            for (Eigen::Index c0 = 0; c0 < start.cols(); c0 += chunkColumns) {
-                const Eigen::Index k = std::min(chunkColumns, start.cols() - c0);
-                MS.middleCols(c0, k).noalias() = full.mass * start.middleCols(c0, k);
+        const Eigen::MatrixXd start0 = X0 * ritz0.eigenvectors().leftCols(b0);
+        for (double fHz : shifts) {
+            if (!(fHz >= 0.0) || !std::isfinite(fHz))
+                throw NumericalError("reduceModel: shift frequency " + formatValue(fHz) +
+                                     " Hz; expected a finite value ≥ 0");
+            const double sigma = std::pow(2.0 * M_PI * fHz, 2);
+            SparseCholesky shifted(SparseCholesky::Kind::indefinite);
+            const SparseCholesky* solver = &kFactor;
+            if (sigma > 0.0) {
+                const auto tf = Clock::now();
+                shifted.factorize(SparseMatrix(full.stiffness - sigma * full.mass));
+                stats.shiftFactorSeconds += secondsSince(tf);
+                stats.shiftFactorBytes = std::max(stats.shiftFactorBytes, shifted.factorBytes());
+                solver = &shifted;
             }
-            Eigen::MatrixXd R;
-            kFactor.solveInto(MS, R);
-            MS.resize(0, 0);
-            // Unit M-norm columns, so residual norms below are fractions of the original.
-            const Eigen::VectorXd norms = gram(full.mass, R, R).diagonal().cwiseSqrt();
-            R = R * norms.cwiseInverse().asDiagonal();
-            // Classical Gram–Schmidt twice is enough for orthogonality to round-off
-            // (Giraud, Langou, Rozložník 2005).
-            orthogonalise(full.mass, X0, g0Factor, Z, R);
-            orthogonalise(full.mass, X0, g0Factor, Z, R);
-            // Principal directions of what is left; drop those below the tolerance.
-            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(symmetric(gram(full.mass, R, R)));
-            const Eigen::VectorXd& sigma = residual.eigenvalues(); // increasing
-            const double floor = settings.deflationTolerance * settings.deflationTolerance;
-            Eigen::Index keep = 0;
-            while (keep < sigma.size() && sigma[sigma.size() - 1 - keep] > floor &&
-                   keep < settings.krylovBlockSize)
-                ++keep;
-            stats.deflatedVectors += static_cast<int>(R.cols() - keep);
-            if (keep == 0) break;
-            const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
-            const Eigen::VectorXd s = sigma.tail(keep).cwiseSqrt().cwiseInverse();
-            Eigen::MatrixXd Znew = R * (V * s.asDiagonal());
-            R.resize(0, 0);
-            // One more pass and a Cholesky-QR: the kept directions were small residuals, so
-            // restore orthogonality and unit M-norm to round-off.
-            orthogonalise(full.mass, X0, g0Factor, Z, Znew);
-            const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
-            if (zz.info() != Eigen::Success)
-                throw NumericalError("reduceModel: Krylov block " + std::to_string(block + 1) +
-                                     " lost rank after deflation");
-            Znew = zz.matrixU().solve<Eigen::OnTheRight>(Znew);
-            stats.krylovVectors += static_cast<int>(Znew.cols());
-            start = Znew;
-            Z.push_back(std::move(Znew));
+            Eigen::MatrixXd start = start0;
+            for (int block = 0; block < settings.krylovBlocks; ++block) {
+                Eigen::MatrixXd MS(n, start.cols());
+                for (Eigen::Index c0 = 0; c0 < start.cols(); c0 += chunkColumns) {
+                    const Eigen::Index k = std::min(chunkColumns, start.cols() - c0);
+                    MS.middleCols(c0, k).noalias() = full.mass * start.middleCols(c0, k);
+                }
+                Eigen::MatrixXd R;
+                solver->solveInto(MS, R);
+                if (sigma > 0.0) {
+                    // No pivoting in the indefinite factor: check the residual of the solve.
+                    const double res = (full.stiffness * R - sigma * (full.mass * R) - MS).norm();
+                    if (!(res <= 1e-6 * MS.norm()))
+                        throw NumericalError("reduceModel: shifted solve at " + formatValue(fHz) +
+                                             " Hz has relative residual " +
+                                             formatValue(res / MS.norm()) +
+                                             " (unstable LDLᵀ pivots); choose another shift");
+                }
+                MS.resize(0, 0);
+                // Unit M-norm columns, so residual norms below are fractions of the original.
+                const Eigen::VectorXd norms = gram(full.mass, R, R).diagonal().cwiseSqrt();
+                R = R * norms.cwiseInverse().asDiagonal();
+                // Classical Gram–Schmidt twice is enough for orthogonality to round-off
+                // (Giraud, Langou, Rozložník 2005).
+                orthogonalise(full.mass, X0, g0Factor, Z, R);
+                orthogonalise(full.mass, X0, g0Factor, Z, R);
+                // Principal directions of what is left; drop those below the tolerance.
+                Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(
+                    symmetric(gram(full.mass, R, R)));
+                const Eigen::VectorXd& sigmaR = residual.eigenvalues(); // increasing
+                const double floor = settings.deflationTolerance * settings.deflationTolerance;
+                Eigen::Index keep = 0;
+                while (keep < sigmaR.size() && sigmaR[sigmaR.size() - 1 - keep] > floor &&
+                       keep < settings.krylovBlockSize)
+                    ++keep;
+                stats.deflatedVectors += static_cast<int>(R.cols() - keep);
+                if (keep == 0) break;
+                const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
+                const Eigen::VectorXd sc = sigmaR.tail(keep).cwiseSqrt().cwiseInverse();
+                Eigen::MatrixXd Znew = R * (V * sc.asDiagonal());
+                R.resize(0, 0);
+                // One more pass and a Cholesky-QR: the kept directions were small residuals,
+                // so restore orthogonality and unit M-norm to round-off.
+                orthogonalise(full.mass, X0, g0Factor, Z, Znew);
+                const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
+                if (zz.info() != Eigen::Success)
+                    throw NumericalError("reduceModel: Krylov block " + std::to_string(block + 1) +
+                                         " at " + formatValue(fHz) +
+                                         " Hz lost rank after deflation");
+                Znew = zz.matrixU().solve<Eigen::OnTheRight>(Znew);
+                stats.krylovVectors += static_cast<int>(Znew.cols());
+                start = Znew;
+                Z.push_back(std::move(Znew));
+                ++stats.krylovBlocksDone;
+            }
         }
     }
     stats.krylovSeconds = secondsSince(t0);
 
-    // 3. Rayleigh–Ritz on [X0 | Z].
+    // 3. Rayleigh–Ritz on [X0 | Z]. The Z blocks are M-orthonormal and M-orthogonal to X0
+    //    to round-off (above), so the mass matrix is block diagonal [G0, I]; only K needs
+    //    products. The blocks are kept apart (no n × m copy of the basis).
     t0 = Clock::now();
     Eigen::Index mz = 0;
-    for (const auto& z : Z) mz += z.cols();
-    const Eigen::Index m = m0 + mz;
-    Eigen::MatrixXd Zall(n, mz);
-    {
-        Eigen::Index c = 0;
-        for (auto& z : Z) {
-            Zall.middleCols(c, z.cols()) = z;
-            c += z.cols();
-            z.resize(0, 0);
-        }
+    std::vector<Eigen::Index> zOffset;
+    for (const auto& z : Z) {
+        zOffset.push_back(mz);
+        mz += z.cols();
     }
-    Eigen::MatrixXd Kr(m, m), Mr(m, m);
+    const Eigen::Index m = m0 + mz;
+    Eigen::MatrixXd Kr = Eigen::MatrixXd::Zero(m, m), Mr = Eigen::MatrixXd::Zero(m, m);
     Kr.topLeftCorner(m0, m0) = K00;
     Mr.topLeftCorner(m0, m0) = G0;
     if (mz > 0) {
-        const Eigen::MatrixXd MX0Z = gram(full.mass, X0, Zall);
-        Mr.topRightCorner(m0, mz) = MX0Z;
-        Mr.bottomLeftCorner(mz, m0) = MX0Z.transpose();
-        Mr.bottomRightCorner(mz, mz) = gram(full.mass, Zall, Zall);
-        // X0ᵀ K Z = (K X0)ᵀ Z = (F · scale)ᵀ Z: rows of Z at the loaded DOFs.
-        const Eigen::MatrixXd KX0Z = scale.asDiagonal() * selectRows(Zall, loaded);
-        Kr.topRightCorner(m0, mz) = KX0Z;
-        Kr.bottomLeftCorner(mz, m0) = KX0Z.transpose();
-        Kr.bottomRightCorner(mz, mz) = gram(full.stiffness, Zall, Zall);
+        Mr.bottomRightCorner(mz, mz).setIdentity();
+        Eigen::MatrixXd KZ;
+        for (size_t b = 0; b < Z.size(); ++b) {
+            const Eigen::MatrixXd& zb = Z[b];
+            // X0ᵀ K Z = (K X0)ᵀ Z = (F · scale)ᵀ Z: rows of Z at the loaded DOFs.
+            Kr.block(0, m0 + zOffset[b], m0, zb.cols()) =
+                scale.asDiagonal() * selectRows(zb, loaded);
+            KZ.resize(n, zb.cols());
+            for (Eigen::Index c0 = 0; c0 < zb.cols(); c0 += chunkColumns) {
+                const Eigen::Index k = std::min(chunkColumns, zb.cols() - c0);
+                KZ.middleCols(c0, k).noalias() = full.stiffness * zb.middleCols(c0, k);
+            }
+            for (size_t a = 0; a <= b; ++a)
+                Kr.block(m0 + zOffset[a], m0 + zOffset[b], Z[a].cols(), zb.cols()).noalias() =
+                    Z[a].transpose() * KZ;
+        }
+        Kr = Eigen::MatrixXd(Kr.selfadjointView<Eigen::Upper>());
     }
     Kr = symmetric(Kr);
     Mr = symmetric(Mr);
@@ -286,14 +326,16 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     auto basisRows = [&](const std::vector<int>& dofs) {
         Eigen::MatrixXd B(static_cast<Eigen::Index>(dofs.size()), m);
         B.leftCols(m0) = selectRows(X0, dofs);
-        if (mz > 0) B.rightCols(mz) = selectRows(Zall, dofs);
+        for (size_t b = 0; b < Z.size(); ++b)
+            B.middleCols(m0 + zOffset[b], Z[b].cols()) = selectRows(Z[b], dofs);
         return B;
     };
     // S Φ for a sparse recovery matrix S (rows × n).
     auto recoveryRows = [&](const SparseMatrix& S) {
         Eigen::MatrixXd B(S.rows(), m);
         B.leftCols(m0) = S * X0;
-        if (mz > 0) B.rightCols(mz) = S * Zall;
+        for (size_t b = 0; b < Z.size(); ++b)
+            B.middleCols(m0 + zOffset[b], Z[b].cols()) = S * Z[b];
         return B;
     };
 
@@ -384,7 +426,8 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     red.hash = reductionHash(full, settings);
     red.method = "load-dependent Ritz, " + std::to_string(m0) + " static + " +
                  std::to_string(stats.krylovVectors) + " Krylov (" +
-                 std::to_string(Z.size()) + " blocks), " + std::to_string(nd) +
+                 std::to_string(Z.size()) + " blocks at " + std::to_string(shifts.size()) +
+                 " shifts), " + std::to_string(nd) +
                  " dynamic <= " + formatValue(settings.dynamicCutoffHz) + " Hz";
     stats.rayleighRitzSeconds = secondsSince(t0);
     stats.totalSeconds = secondsSince(tStart);

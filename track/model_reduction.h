@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace trackbed::track {
 
@@ -36,6 +37,9 @@ struct ReductionSettings {
     /// 1000 Hz: measured (docs/reduction.md): at 300 Hz the high Ritz vectors, which still
     /// carry unconverged low-frequency content, lose too much when made quasi-static.
     double dynamicCutoffHz = 1000.0;
+    /// Shift frequencies f_j (Hz) of the Krylov sequences; krylovBlocks blocks at each.
+    /// Empty: shift 0 only. A shift above 0 needs an indefinite LDLᵀ factor of K − σM.
+    std::vector<double> shiftFrequenciesHz;
 
     /// Canonical text of every setting (part of the cache key).
     std::string describe() const;
@@ -46,6 +50,9 @@ struct ReductionStatistics {
     int staticVectors = 0;
     int krylovVectors = 0;
     int deflatedVectors = 0;
+    int krylovBlocksDone = 0;
+    double shiftFactorSeconds = 0.0;   ///< all indefinite factorisations together
+    std::size_t shiftFactorBytes = 0;  ///< largest indefinite factor
     double factorSeconds = 0.0;
     double staticSolveSeconds = 0.0;
     double krylovSeconds = 0.0;

@@ -26,10 +26,18 @@ struct SparseCholesky::Impl {
     cholmod_dense* workY = nullptr;
     cholmod_dense* workE = nullptr;
     int n = 0;
+    Kind kind = Kind::positiveDefinite;
+    int negativePivots = 0;
 
-    Impl() {
+    explicit Impl(Kind k) : kind(k) {
         cholmod_start(&common);
-        common.supernodal = CHOLMOD_SUPERNODAL;
+        if (kind == Kind::positiveDefinite) {
+            common.supernodal = CHOLMOD_SUPERNODAL;
+        } else {
+            // CHOLMOD factors indefinite matrices only as simplicial LDLᵀ (no pivoting).
+            common.supernodal = CHOLMOD_SIMPLICIAL;
+            common.final_ll = 0;
+        }
         // Errors are reported by this class as exceptions; CHOLMOD's own printing is off.
         common.print = 0;
         common.error_handler = nullptr;
@@ -52,7 +60,7 @@ struct SparseCholesky::Impl {
     }
 };
 
-SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
+SparseCholesky::SparseCholesky(Kind kind) : impl_(std::make_unique<Impl>(kind)) {}
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
@@ -95,6 +103,28 @@ void SparseCholesky::factorize(const SparseMatrix& A) {
                              " matrix failed (CHOLMOD status " + std::to_string(m.common.status) +
                              ", out of memory or too large for 32-bit indices)");
     const int ok = cholmod_factorize(&view, m.factor, &m.common);
+    if (m.kind == Kind::indefinite) {
+        // LDLᵀ: only a zero (or non-finite) pivot stops it; count the negative ones.
+        if (!ok || m.common.status < CHOLMOD_OK || m.factor->minor < m.factor->n ||
+            m.factor->is_super || m.factor->is_ll) {
+            const int status = m.common.status;
+            const long n = static_cast<long>(m.factor->n);
+            m.freeFactor();
+            throw NumericalError("SparseCholesky::factorize: indefinite LDLᵀ of a " +
+                                 std::to_string(n) + "-unknown matrix failed (CHOLMOD status " +
+                                 std::to_string(status) +
+                                 "): a zero pivot, i.e. a shift on an eigenvalue");
+        }
+        const int* p = static_cast<const int*>(m.factor->p);
+        const double* x = static_cast<const double*>(m.factor->x);
+        int negative = 0;
+        // Simplicial LDLᵀ stores D on the diagonal: the first entry of each column.
+        for (size_t j = 0; j < m.factor->n; ++j)
+            if (x[p[j]] < 0.0) ++negative;
+        m.negativePivots = negative;
+        m.n = static_cast<int>(A.rows());
+        return;
+    }
     if (m.common.status == CHOLMOD_NOT_POSDEF || m.factor->minor < m.factor->n) {
         // L->minor is a column of the permuted matrix; Perm maps it back to A's numbering.
         const size_t permuted = m.factor->minor;
@@ -158,6 +188,8 @@ Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
     solveInto(Eigen::MatrixXd(b), X);
     return X.col(0);
 }
+
+int SparseCholesky::negativePivots() const { return impl_->negativePivots; }
 
 bool SparseCholesky::isFactorized() const { return impl_->factor != nullptr; }
 int SparseCholesky::size() const { return impl_->n; }

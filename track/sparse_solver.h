@@ -21,7 +21,17 @@ namespace trackbed::track {
 
 class SparseCholesky {
 public:
-    SparseCholesky();
+    /// How the matrix is factorised.
+    enum class Kind {
+        /// Supernodal L Lᵀ (BLAS-3, fast); refuses a matrix that is not positive definite.
+        positiveDefinite,
+        /// Simplicial L D Lᵀ without pivoting (CHOLMOD's indefinite path): accepts a
+        /// symmetric indefinite matrix such as K − σM with σ inside the spectrum, provided
+        /// no pivot is exactly zero (σ not an eigenvalue). Slower (no BLAS-3) and without
+        /// pivoting less stable; the model reduction checks its residuals.
+        indefinite
+    };
+    explicit SparseCholesky(Kind kind = Kind::positiveDefinite);
     ~SparseCholesky();
     SparseCholesky(SparseCholesky&&) noexcept;
     SparseCholesky& operator=(SparseCholesky&&) noexcept;
@@ -48,6 +58,9 @@ public:
     std::size_t factorBytes() const;
     /// Number of nonzeros of L (including the dense supernode blocks).
     double factorNonzeros() const;
+    /// Negative pivots of the last indefinite factorisation: by Sylvester's law of inertia,
+    /// the number of eigenvalues of (K, M) below σ when the factored matrix is K − σM.
+    int negativePivots() const;
 
 private:
     struct Impl;

@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -34,11 +35,33 @@ int main(int argc, char** argv) {
     std::string trackFile = std::string(TRACKBED_SOURCE_DIR) + "/tracks/heavy-haul.toml";
     std::string cacheDir = "/tmp";
     double newmarkSeconds = 0.0;
+    double newmarkStep = 2.5e-4;
+    ReductionSettings settings;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--newmark-seconds" && i + 1 < argc) newmarkSeconds = std::atof(argv[++i]);
-        else if (a == "--cache-dir" && i + 1 < argc) cacheDir = argv[++i];
-        else trackFile = a;
+        const bool more = i + 1 < argc;
+        if (a == "--newmark-seconds" && more) newmarkSeconds = std::atof(argv[++i]);
+        else if (a == "--newmark-step" && more) newmarkStep = std::atof(argv[++i]);
+        else if (a == "--cache-dir" && more) cacheDir = argv[++i];
+        else if (a == "--blocks" && more) settings.krylovBlocks = std::atoi(argv[++i]);
+        else if (a == "--block-size" && more) settings.krylovBlockSize = std::atoi(argv[++i]);
+        else if (a == "--cutoff" && more) settings.dynamicCutoffHz = std::atof(argv[++i]);
+        else if (a == "--tolerance" && more) settings.deflationTolerance = std::atof(argv[++i]);
+        else if (a == "--shifts" && more) {
+            // Comma-separated frequencies (Hz); "none" for shift 0 only.
+            settings.shiftFrequenciesHz.clear();
+            const std::string list = argv[++i];
+            size_t p0 = 0;
+            while (list != "none" && p0 < list.size()) {
+                const size_t p1 = list.find(',', p0);
+                settings.shiftFrequenciesHz.push_back(std::atof(list.substr(p0, p1 - p0).c_str()));
+                if (p1 == std::string::npos) break;
+                p0 = p1 + 1;
+            }
+        } else if (a.rfind("--", 0) == 0) {
+            std::fprintf(stderr, "bench_reduction: unknown option %s\n", a.c_str());
+            return 2;
+        } else trackFile = a;
     }
     // 1. Full-order model with probes under the track centreline and the left rail.
     auto t0 = Clock::now();
@@ -55,12 +78,16 @@ int main(int argc, char** argv) {
 
     // 2. Reduction.
     ReductionStatistics stats;
-    const ReducedModel red = reduceModel(full, ReductionSettings{}, &stats);
+    const ReducedModel red = reduceModel(full, settings, &stats);
     std::printf("reduction: %s\n  factor %.1f s (%.2f GB), static solves %.1f s, Krylov %.1f s, "
-                "Rayleigh-Ritz %.1f s, total %.1f s\n",
+                "Rayleigh-Ritz %.1f s, total %.1f s\n  shifted LDLt factors %.1f s (largest %.2f GB); "
+                "%d coordinates, %d dynamic, highest dynamic %.0f Hz, highest %.0f Hz\n",
                 red.method.c_str(), stats.factorSeconds, stats.factorBytes / 1e9,
                 stats.staticSolveSeconds, stats.krylovSeconds, stats.rayleighRitzSeconds,
-                stats.totalSeconds);
+                stats.totalSeconds, stats.shiftFactorSeconds, stats.shiftFactorBytes / 1e9,
+                red.size(), red.dynamicCount,
+                red.dynamicCount > 0 ? std::sqrt(red.omegaSquared[red.dynamicCount - 1]) / (2 * M_PI) : 0.0,
+                std::sqrt(red.omegaSquared[red.size() - 1]) / (2 * M_PI));
 
     // 3. Cache.
     const std::string path = reducedModelCachePath(cacheDir, red.hash);
@@ -108,9 +135,10 @@ int main(int argc, char** argv) {
         loads.axleOffsets = {0.0, -1.83, -4.03, -5.86};
         loads.wheelLoad = 1.5e5;
         loads.speed = 100.0 / 3.6;
-        loads.leadPositionAtStart = mid - 0.5 * loads.speed * newmarkSeconds + 2.9;
+        // The bogie pair's centre passes mid-length at half the run.
+        loads.leadPositionAtStart = mid - 0.5 * loads.speed * newmarkSeconds + 2.93;
         NewmarkSettings ns;
-        ns.timeStep = 5e-4;
+        ns.timeStep = newmarkStep;
         ns.duration = newmarkSeconds;
         const ProbeHistories f = runFullOrderNewmark(full, loads, ns);
         const ProbeHistories r = runReducedNewmark(red, loads, ns);

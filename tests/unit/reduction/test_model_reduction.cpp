@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace trackbed::track {
@@ -146,6 +147,54 @@ TEST_F(ModelReduction, CoordinatesAreSortedAndDampingIsSymmetricPositive) {
     ReductionSettings other;
     other.dynamicCutoffHz = 250.0;
     EXPECT_NE(red.hash, reductionHash(*full_, other));
+}
+
+// Rational-Krylov interpolation: with a block at shift σ = (2π f)² started from the whole
+// static block, the undamped full-order harmonic response (K − σM)⁻¹F to any rail load at
+// that frequency lies in the basis, so the reduced one (a Galerkin projection) equals it.
+TEST(ModelReductionShifts, HarmonicResponseAtAShiftEqualsFullOrder) {
+    const FullModel full = testing::makeSmallTrackModel();
+    ReductionSettings settings;
+    settings.shiftFrequenciesHz = {0.0, 40.0};
+    settings.krylovBlocks = 1;
+    settings.krylovBlockSize = 400;      // ≥ the 132 static vectors: S spans all of X0
+    settings.deflationTolerance = 1e-10; // keep everything but round-off-level directions
+    ReductionStatistics stats;
+    const ReducedModel red = reduceModel(full, settings, &stats);
+    EXPECT_EQ(stats.krylovBlocksDone, 2);
+    EXPECT_GT(stats.shiftFactorSeconds, 0.0);
+
+    const double sigma = std::pow(2.0 * M_PI * 40.0, 2);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> where(red.railStart(0), red.railEnd(0));
+    std::vector<PointLoad> loads;
+    for (int i = 0; i < 4; ++i) loads.push_back({i % 2, where(rng), 1e5});
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(full.dofCount);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(red.size());
+    Eigen::RowVectorXd row(red.size());
+    for (const PointLoad& p : loads) {
+        double a[4];
+        const int k = red.railHermite(p.rail, p.x, a);
+        const RailDofs& r = full.rails[p.rail];
+        F[r.uz[k]] -= p.force * a[0];
+        F[r.thetaY[k]] -= p.force * a[1];
+        F[r.uz[k + 1]] -= p.force * a[2];
+        F[r.thetaY[k + 1]] -= p.force * a[3];
+        red.railVerticalRow(p.rail, p.x, row.data());
+        g -= p.force * row.transpose();
+    }
+    const SparseMatrix A = full.stiffness - sigma * full.mass;
+    const Eigen::VectorXd u = Eigen::MatrixXd(A).partialPivLu().solve(F);
+    const Eigen::VectorXd q = (red.omegaSquared.array() - sigma).inverse().matrix().cwiseProduct(g);
+    // Round-off amplified by the Ritz pencil's condition (~1e7, see above) and by the
+    // distance of σ to the nearest Ritz value; 1e-6 is far below the ~1e-1 differences of
+    // a basis that does not hold the response (checked: two shift-0 blocks instead give
+    // errors of 4–6, i.e. more than the response itself, near resonances).
+    const double tolerance = 1e-6;
+    EXPECT_LT(relativeError(red.probeStressZZRows * q, full.probeStressZZ * u), tolerance);
+    Eigen::VectorXd wFull(full.rails[0].x.size());
+    for (size_t i = 0; i < full.rails[0].x.size(); ++i) wFull[i] = u[full.rails[0].uz[i]];
+    EXPECT_LT(relativeError(red.rails[0].uzRows * q, wFull), tolerance);
 }
 
 } // namespace

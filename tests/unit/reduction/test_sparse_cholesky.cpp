@@ -3,6 +3,7 @@
 
 #include "common/input_error.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -95,6 +96,39 @@ TEST(SparseCholesky, RefusesAnIndefiniteMatrixNamingTheColumn) {
     EXPECT_FALSE(chol.isFactorized());
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(A.rows());
     EXPECT_THROW(chol.solve(ones), NumericalError);
+}
+
+} // namespace
+} // namespace trackbed::track
+
+namespace trackbed::track {
+namespace {
+
+// The indefinite LDLᵀ path on A − σI with σ inside A's spectrum: the solve matches a dense
+// LU solve, and the negative pivots count the eigenvalues below σ (Sylvester's law of
+// inertia), which is what the reduction relies on to know where a shift sits.
+TEST(SparseCholesky, IndefiniteLdltSolvesAndCountsEigenvaluesBelowTheShift) {
+    const SparseMatrix A = makeSpdMatrix(9, 8, 5);
+    const Eigen::MatrixXd dense(A);
+    const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+    // Midway between two eigenvalues near the middle: far from a zero pivot.
+    const int k = static_cast<int>(eig.size()) / 2;
+    const double sigma = 0.5 * (eig[k - 1] + eig[k]);
+    SparseMatrix I(A.rows(), A.cols());
+    I.setIdentity();
+    const SparseMatrix shifted = A - sigma * I;
+    SparseCholesky ldlt(SparseCholesky::Kind::indefinite);
+    ldlt.factorize(shifted);
+    EXPECT_EQ(ldlt.negativePivots(), k);
+    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 3);
+    const Eigen::MatrixXd X = ldlt.solve(B);
+    const Eigen::MatrixXd Xd = Eigen::MatrixXd(shifted).partialPivLu().solve(B);
+    // No pivoting: error ~ ε·cond(A − σI); cond here is ~1e3 (gap / spectrum width), so
+    // 1e-10 relative leaves a wide margin above round-off and far below any real mistake.
+    EXPECT_LT((X - Xd).norm(), 1e-10 * Xd.norm());
+    // The positive-definite path refuses the same matrix.
+    SparseCholesky llt;
+    EXPECT_THROW(llt.factorize(shifted), NumericalError);
 }
 
 } // namespace
