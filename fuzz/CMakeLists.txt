@@ -31,6 +31,12 @@ function(trackbed_add_fuzzer NAME)
     add_test(NAME ${NAME}_smoke COMMAND ${NAME} -runs=0 -rss_limit_mb=2048 ${FUZZ_CORPUS_DIR}/${NAME})
     set_tests_properties(${NAME}_smoke PROPERTIES LABELS unit TIMEOUT 120)
   endif()
+  # Inputs that once crashed (or broke a property) and are kept until, and after, the fix.
+  if(TRACKBED_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${NAME})
+    add_test(NAME ${NAME}_regressions
+      COMMAND ${NAME} -runs=0 -rss_limit_mb=2048 ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${NAME})
+    set_tests_properties(${NAME}_regressions PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
 endfunction()
 
 trackbed_add_fuzzer(fuzz_track_description
