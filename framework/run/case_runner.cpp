@@ -288,6 +288,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         nlohmann::json summary = summaryJson(spec, probes, maxima, coupling->trackModelHash(),
                                              wall, simulated, steps, method);
         summary["track_model"] = nlohmann::json::parse(coupling->modelSummaryJson());
+        summary["front_axle_x0_m"] = x0;
         summary["track_model"].erase("origin"); // differs between a first run and a rerun
         if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 1e-4;
         result.summaryJson = summary.dump(2);
