@@ -280,3 +280,14 @@ TEST(InputChecksRun, RepeatedSweepValuesAreRefused) {
     EXPECT_NE(o.err.find("speeds"), std::string::npos) << o.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
+
+// toml11 3.7 reads past its buffer (AddressSanitizer: heap-buffer-overflow in
+// toml::detail::location::reset) on a quoted key holding a byte that is not UTF-8; found by
+// fuzz_irregularity_spec. TOML files are UTF-8, so the checked reader must refuse such text
+// itself, naming the file and line, before toml11 sees it.
+TEST(InputChecksToml, TextThatIsNotUtf8IsRefusedBeforeParsing) {
+    expectInputError([] { TomlTable::parseString("class = 6\n'la\xacsS' = 1\n", "latin1.toml"); },
+                     {"latin1.toml:2", "UTF-8"}, "invalid UTF-8 in a literal key");
+    expectInputError([] { TomlTable::parseString("# caf\xe9\nclass = 6\n", "latin1.toml"); },
+                     {"latin1.toml:1", "UTF-8"}, "invalid UTF-8 in a comment");
+}

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <map>
 #include <random>
+#include <set>
 #include <thread>
 
 using namespace trackbed::robustness;
@@ -29,12 +30,13 @@ struct Finished {
     std::string summary;
     fs::file_time_type mtime;
 };
-std::map<std::string, Finished> finishedCases(const std::string& out) {
+// `ids`: the sweep's case ids (other folders are the report's tables/, plots/, cache/).
+std::map<std::string, Finished> finishedCases(const std::string& out, const std::set<std::string>& ids) {
     std::map<std::string, Finished> cases;
     if (!fs::exists(out)) return cases;
     for (const auto& e : fs::directory_iterator(out)) {
         const std::string name = e.path().filename().string();
-        if (!e.is_directory() || name == "cache" || name.find(".partial") != std::string::npos) continue;
+        if (!e.is_directory() || !ids.count(name)) continue;
         // Every case folder is complete: summary.json (written last) and both tables.
         EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << name << " is partial";
         EXPECT_TRUE(fs::exists(e.path() / "histories.csv")) << name << " is partial";
@@ -75,6 +77,8 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
     ASSERT_EQ(ref.exitCode, 0) << ref.err;
     const nlohmann::json expected = sweepSummary(dir + "/reference");
     ASSERT_EQ(expected["cases"].size(), 3u);
+    std::set<std::string> ids;
+    for (const auto& c : expected["cases"]) ids.insert(c["id"].get<std::string>());
 
     // Fixed seed: the kill moments are random but the test is repeatable.
     std::mt19937 rng(20240611u);
@@ -88,7 +92,7 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
         kill(-pid, SIGKILL);
         int status = 0;
         waitpid(pid, &status, 0);
-        const auto now = finishedCases(out);
+        const auto now = finishedCases(out, ids);
         // Cases finished in an earlier round were not redone.
         for (const auto& [id, f] : before) {
             ASSERT_TRUE(now.count(id)) << id << " disappeared";
@@ -100,7 +104,7 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
     }
     const Outcome last = runTrackbed(tinyRunArgs(out, kSweep), dir + "/last.err");
     ASSERT_EQ(last.exitCode, 0) << last.err;
-    const auto after = finishedCases(out);
+    const auto after = finishedCases(out, ids);
     for (const auto& [id, f] : before) {
         EXPECT_EQ(after.at(id).mtime, f.mtime) << id << " was redone by the last run";
     }
