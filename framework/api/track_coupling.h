@@ -28,6 +28,8 @@ struct CouplingSetup {
     double speed = 0.0;                 ///< m/s
     /// Use only the diagonal of the reduced track damping (faster; see the coupling's docs).
     bool modalDamping = false;
+    /// Kalker creep forces on the wheels (off: vertical contact only).
+    bool creep = true;
 };
 
 /// One output sample: probe values and wheel–rail forces at a time.

@@ -169,7 +169,10 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         for (const auto& p : probes) probeXMax = std::max(probeXMax, p.x);
 
         const double trainLength = wheelbaseSpan(wheels); // first to last wheelset (m)
-        const double x0 = coupling->trackStart() - settings.leadDistance; // front wheelset at t=0
+        const double lead = spec.irregularity.enabled && !spec.quasiStatic
+                                ? settings.leadDistanceIrregular
+                                : settings.leadDistance;
+        const double x0 = coupling->trackStart() - lead; // front wheelset at t = 0
         const double lastEnd = probeXMax + settings.trailDistance;       // last wheelset at t=T
         const double travel = lastEnd + trainLength - x0;
         const double runStart = x0 - trainLength - 1.0;

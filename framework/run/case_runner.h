@@ -20,6 +20,8 @@ struct RunSettings {
     std::string cacheDir;          ///< reduced-model cache
     std::string couplingName = "track_subgrade";
     double leadDistance = 2.0;     ///< m between the front wheel and the FE section at t = 0
+    /// Lead distance when the track has an irregularity: room for it to fade in (m).
+    double leadDistanceIrregular = 20.0;
     double trailDistance = 12.0;   ///< m the last wheel runs past the farthest probe
 };
 

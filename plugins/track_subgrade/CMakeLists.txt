@@ -7,7 +7,8 @@ add_library(trackbed_track_subgrade_core STATIC
   reduced_model_source.cpp
   track_subgrade_coupling.cpp
   track_subgrade_force.cpp
-  wheel_load_solver.cpp)
+  wheel_load_solver.cpp
+  wheelset_creep.cpp)
 target_link_libraries(trackbed_track_subgrade_core PUBLIC trackbed_framework)
 target_compile_options(trackbed_track_subgrade_core PRIVATE -Wall -Wextra)
 

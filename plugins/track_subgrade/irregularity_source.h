@@ -7,8 +7,10 @@
 
 namespace trackbed::track_subgrade {
 
-/// An empty function when the irregularity is disabled (smooth track).
+/// An empty function when the irregularity is disabled (smooth track). The irregularity
+/// fades in over [rampStart, rampEnd] (smoothstep; 0 before): the train starts in static
+/// equilibrium on a smooth rail and meets the full irregularity before the FE section.
 VerticalIrregularity makeVerticalIrregularity(const IrregularitySettings& settings, double runStart,
-                                              double runEnd);
+                                              double runEnd, double rampStart, double rampEnd);
 
 } // namespace trackbed::track_subgrade

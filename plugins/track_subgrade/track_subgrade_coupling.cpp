@@ -44,9 +44,17 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
                                   const vehicles::TrainModel& train, double runStart,
                                   double runEnd) {
     train_ = &train;
-    irregularity_ = makeVerticalIrregularity(setup_.irregularity, runStart, runEnd);
+    // The irregularity fades in between the front wheelset's start and 1 m before the FE
+    // section, so the train starts in equilibrium on a smooth rail (case_runner places the
+    // train far enough ahead when the irregularity is on).
+    irregularity_ = makeVerticalIrregularity(setup_.irregularity, runStart, runEnd,
+                                             train.frontAxleX0 + 0.5, track_->sectionStart - 1.0);
     std::vector<WheelContact> wheels;
+    std::vector<WheelsetCreepModel> creep;
+    CreepSettings creepSettings;
+    creepSettings.enabled = setup_.creep;
     for (const auto& ws : train.wheelsets) {
+        creep.push_back(makeWheelsetCreepModel(creepSettings, ws.wheelRadius, ws.contactHalfSpacing));
         // Zhai's contact constant for a worn (LM-type) freight tread, VALIDATION_DATA §2.1.
         const double G = contact::zhaiContactConstant(ws.wheelRadius, contact::TreadType::Worn);
         for (int side = 0; side < 2; ++side) {
@@ -59,7 +67,8 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
             wheels.push_back(w);
         }
     }
-    force_ = new TrackSubgradeForce(forces, track_, std::move(wheels), irregularity_);
+    force_ = new TrackSubgradeForce(forces, track_, std::move(wheels), irregularity_,
+                                    std::move(creep), train.speed);
     SimTK::Force::Custom(forces, force_); // the subsystem owns the implementation
 }
 

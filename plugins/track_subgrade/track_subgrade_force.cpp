@@ -10,10 +10,11 @@ namespace trackbed::track_subgrade {
 TrackSubgradeForce::TrackSubgradeForce(const SimTK::GeneralForceSubsystem& forces,
                                        std::shared_ptr<const CoupledTrack> track,
                                        std::vector<WheelContact> wheels,
-                                       VerticalIrregularity irregularity)
+                                       VerticalIrregularity irregularity,
+                                       std::vector<WheelsetCreepModel> creep, double speed)
     : subsystem_(forces.getMySubsystemIndex()), track_(std::move(track)),
-      wheels_(std::move(wheels)), irregularity_(std::move(irregularity)),
-      nd_(track_->dynamicCount) {}
+      wheels_(std::move(wheels)), irregularity_(std::move(irregularity)), creep_(std::move(creep)),
+      speed_(speed), nd_(track_->dynamicCount) {}
 
 void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
     SimTK::Vector z(zSize(), 0.0);
@@ -153,6 +154,17 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
         if (e.load[j] == 0.0) continue;
         wheels_[j].body.applyForceToBodyPoint(state, wheels_[j].station,
                                               SimTK::Vec3(0, 0, e.load[j]), bodyForces);
+    }
+    // Creep forces, wheelset by wheelset (wheels 2i left, 2i+1 right).
+    for (size_t i = 0; i < creep_.size(); ++i) {
+        const WheelContact& left = wheels_[2 * i];
+        const WheelsetCreepForces c = calcWheelsetCreepForces(creep_[i], left.body, state, speed_,
+                                                              e.load[2 * i], e.load[2 * i + 1]);
+        for (int s = 0; s < 2; ++s) {
+            const WheelContact& w = wheels_[2 * i + s];
+            w.body.applyForceToBodyPoint(state, w.station, c.force[s], bodyForces);
+            w.body.applyBodyTorque(state, c.moment[s], bodyForces);
+        }
     }
     SimTK::Vector& zdot = state.updZDot(subsystem_);
     const int z0 = zStart_;

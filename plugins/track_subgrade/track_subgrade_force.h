@@ -13,6 +13,7 @@
 
 #include "plugins/track_subgrade/coupled_track.h"
 #include "plugins/track_subgrade/wheel_load_solver.h"
+#include "plugins/track_subgrade/wheelset_creep.h"
 
 #include <Simbody.h>
 
@@ -43,7 +44,8 @@ class TrackSubgradeForce : public SimTK::Force::Custom::Implementation {
 public:
     TrackSubgradeForce(const SimTK::GeneralForceSubsystem& forces,
                        std::shared_ptr<const CoupledTrack> track, std::vector<WheelContact> wheels,
-                       VerticalIrregularity irregularity);
+                       VerticalIrregularity irregularity,
+                       std::vector<WheelsetCreepModel> creep, double speed);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
@@ -70,6 +72,8 @@ private:
     std::shared_ptr<const CoupledTrack> track_;
     std::vector<WheelContact> wheels_;
     VerticalIrregularity irregularity_;
+    std::vector<WheelsetCreepModel> creep_; ///< per wheelset (wheels 2i and 2i+1)
+    double speed_ = 0.0;
     int nd_ = 0;
     mutable SimTK::ZIndex zStart_;
     mutable WheelLoadSolver solver_;

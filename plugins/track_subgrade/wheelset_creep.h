@@ -1,0 +1,51 @@
+// Kalker linear creep forces on the two wheels of a wheelset (contact/ library), from the
+// wheelset's motion in the track frame and the wheel loads of this evaluation.
+//
+// Geometry: an equivalent conical tread (conicity λ, contact angle atan λ on both wheels,
+// rolling radii r0 ± λy) on a rail head of crown radius R; the Hertz ellipse is solved once
+// for 1 N and scaled with the load (a, b ∝ P^{1/3}). Frames: track frame (x along the track,
+// y left, z up); the forces are returned in the track frame, applied at the contact points.
+// Limits (docs/coupling.md): the normal force stays vertical, the lateral creep reactions on
+// the rails are not passed to the track model (its reduced rows are vertical only), and the
+// alignment irregularity is not applied.
+#pragma once
+
+#include "contact/hertz_ellipse.h"
+#include "contact/kalker_creep.h"
+
+#include <Simbody.h>
+
+namespace trackbed::track_subgrade {
+
+struct CreepSettings {
+    bool enabled = true;
+    double conicity = 0.05;        ///< 1:20 tread (TB/T 449 conical profile)
+    double railCrownRadius = 0.30; ///< m: 60/75 kg/m rail head (VALIDATION_DATA §2.1 check)
+    double shearModulus = 8.24e10; ///< Pa: E = 2.06e11, ν = 0.25 (VALIDATION_DATA §3)
+    double poissonRatio = 0.25;    ///< Kalker's table column used
+    contact::CreepSaturation saturation; ///< off by default
+};
+
+/// Precomputed per wheelset: the unit-load ellipse of its wheels.
+struct WheelsetCreepModel {
+    CreepSettings settings;
+    double nominalRadius = 0.0;
+    double halfSpacing = 0.0; ///< lateral offset of each contact point from the axle centre (m)
+    contact::HertzEllipseShape ellipse;
+};
+
+WheelsetCreepModel makeWheelsetCreepModel(const CreepSettings& settings, double nominalRadius,
+                                          double halfSpacing);
+
+/// Creep forces and moments (track frame) on the left and right wheel.
+struct WheelsetCreepForces {
+    SimTK::Vec3 force[2];
+    SimTK::Vec3 moment[2];
+};
+
+WheelsetCreepForces calcWheelsetCreepForces(const WheelsetCreepModel& model,
+                                            const SimTK::MobilizedBody& wheelset,
+                                            const SimTK::State& state, double speed,
+                                            double loadLeft, double loadRight);
+
+} // namespace trackbed::track_subgrade
