@@ -3,6 +3,8 @@
 #include <toml.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace trackbed {
@@ -43,22 +45,49 @@ TomlTable::TomlTable(std::shared_ptr<Document> doc, std::shared_ptr<const Node> 
     : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)),
       read_(std::make_shared<std::set<std::string>>()) {}
 
-TomlTable TomlTable::parseFile(const std::string& path) {
-    auto doc = std::make_shared<Document>();
-    doc->fileName = path;
-    try {
-        doc->root = toml::parse(path);
-    } catch (const toml::syntax_error& e) {
-        throw InputError(path + ": TOML syntax error:\n" + e.what());
-    } catch (const std::runtime_error& e) {
-        throw InputError(path + ": cannot read file: " + e.what());
+namespace {
+
+// TOML files are UTF-8 (TOML 1.0 §"Spec"); toml11 3.7 reads past its buffer on some invalid
+// sequences inside quoted keys, so text is checked here first. Throws InputError naming the
+// line and column of the first bad byte.
+void requireUtf8(const std::string& text, const std::string& name) {
+    int line = 1, column = 1;
+    for (size_t i = 0; i < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+        bool ok = extra >= 0 && i + extra < text.size();
+        for (int k = 1; ok && k <= extra; ++k)
+            ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (ok && extra == 1) ok = c >= 0xC2; // overlong two-byte forms
+        if (!ok) {
+            char byte[8];
+            std::snprintf(byte, sizeof byte, "0x%02X", c);
+            throw InputError(InputLocation{name, line, ""},
+                             std::string("byte ") + byte + " at column " + std::to_string(column),
+                             "UTF-8 text (TOML files are UTF-8)");
+        }
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+        i += extra + 1;
     }
-    if (!doc->root.is_table()) throw InputError(path + ": expected a TOML table at top level");
-    auto node = std::make_shared<Node>(Node{&doc->root});
-    return TomlTable(doc, node, "");
+}
+
+} // namespace
+
+TomlTable TomlTable::parseFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot read file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseString(text.str(), path);
 }
 
 TomlTable TomlTable::parseString(const std::string& text, const std::string& name) {
+    requireUtf8(text, name);
     auto doc = std::make_shared<Document>();
     doc->fileName = name;
     std::istringstream in(text);
@@ -66,7 +95,10 @@ TomlTable TomlTable::parseString(const std::string& text, const std::string& nam
         doc->root = toml::parse(in, name);
     } catch (const toml::syntax_error& e) {
         throw InputError(name + ": TOML syntax error:\n" + e.what());
+    } catch (const std::exception& e) {
+        throw InputError(name + ": not a readable TOML file: " + e.what());
     }
+    if (!doc->root.is_table()) throw InputError(name + ": expected a TOML table at top level");
     auto node = std::make_shared<Node>(Node{&doc->root});
     return TomlTable(doc, node, "");
 }

@@ -23,3 +23,8 @@ target_include_directories(trackbed SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(trackbed PRIVATE trackbed_framework)
 target_compile_options(trackbed PRIVATE -Wall -Wextra)
 set_target_properties(trackbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# Consumers (plugins built in or out of tree) must see Simbody's headers as trackbed does:
+# NDEBUG undefined (see the top-level CMakeLists.txt), Eigen's checks off.
+target_compile_options(trackbed_framework INTERFACE -UNDEBUG)
+target_compile_definitions(trackbed_framework INTERFACE EIGEN_NO_DEBUG)

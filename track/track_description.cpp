@@ -36,9 +36,13 @@ RailSection readRail(TomlTable t) {
 
 Fastener readFastener(TomlTable t) {
     Fastener f;
-    f.stiffnessVertical = t.number("stiffness_vertical", Range::positive());
-    f.stiffnessLateral = t.number("stiffness_lateral", Range::positive());
-    f.stiffnessLongitudinal = t.number("stiffness_longitudinal", Range::positive());
+    // Rail pads and fastenings span about 20–1000 kN/mm (Esveld, Modern Railway Track, 2001,
+    // ch. 12); [1e6, 5e9] N/m leaves room on both sides, and a value outside is most likely
+    // a unit slip (kN/mm typed as N/mm, or N/m as kN/m).
+    const Range padStiffness = Range::closed(1e6, 5e9);
+    f.stiffnessVertical = t.number("stiffness_vertical", padStiffness);
+    f.stiffnessLateral = t.number("stiffness_lateral", padStiffness);
+    f.stiffnessLongitudinal = t.number("stiffness_longitudinal", padStiffness);
     f.dampingVertical = t.number("damping_vertical", Range::nonNegative());
     f.dampingLateral = t.number("damping_lateral", Range::nonNegative());
     f.dampingLongitudinal = t.number("damping_longitudinal", Range::nonNegative());

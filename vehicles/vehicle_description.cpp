@@ -171,7 +171,8 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
     }
     if (wheelTags.size() != 4)
         ctx.failTag("robot", 0, "", std::to_string(wheelTags.size()) + " <rail:wheelset> elements", "exactly 4 (two per bogie)");
-    for (const auto& [name, b] : links) {
+    for (const auto& entry : links) {
+        const std::string& name = entry.first; // not a structured binding: clang 14 cannot capture one
         bool known = name == carBody || name == bogies[0] || name == bogies[1] ||
                      std::any_of(wheelTags.begin(), wheelTags.end(), [&](auto& w) { return w.link == name; });
         if (!known)

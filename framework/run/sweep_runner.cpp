@@ -4,6 +4,7 @@
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/registry.h"
 #include "framework/run/case_output.h"
+#include "vehicles/vehicle_description.h"
 
 #include <nlohmann/json.hpp>
 
@@ -44,12 +45,20 @@ std::string formatDuration(double seconds) {
 int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
              Registry& registry) {
     const std::vector<CaseSpec> cases = scenario.cases(params);
-    fs::create_directories(options.run.outDir);
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(options.run.outDir, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (name.size() > 8 && name.substr(name.size() - 8) == ".partial") fs::remove_all(entry.path(), ec);
+    // Every case needs its own folder: two cases with one id would write into one.
+    std::set<std::string> ids;
+    for (const auto& c : cases) {
+        if (!ids.insert(c.id).second) {
+            throw InputError(InputLocation{"scenario " + options.scenarioName, 0, "case id"},
+                             "\"" + c.id + "\" (twice)",
+                             "distinct cases (is a sweep value repeated?)");
+        }
     }
+    // Bad input stops the sweep before anything is written: read every distinct vehicle
+    // description now (the track files are read when their models are prepared, below).
+    std::set<std::string> vehicles;
+    for (const auto& c : cases)
+        if (vehicles.insert(c.vehicleFile).second) vehicles::loadVehicle(c.vehicleFile);
 
     std::vector<CaseResult> results(cases.size());
     std::vector<size_t> todo;
@@ -88,6 +97,15 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
         } catch (const std::exception&) {
             // A numerical fault: each case reports it with its own context.
         }
+    }
+
+    // Only now, with every input read, does the output folder appear; stale partial case
+    // folders of an interrupted run are removed.
+    fs::create_directories(options.run.outDir);
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(options.run.outDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.size() > 8 && name.substr(name.size() - 8) == ".partial") fs::remove_all(entry.path(), ec);
     }
 
     int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());

@@ -94,7 +94,18 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         for (int j = 0; j < nw; ++j) warmLoads_[j] = wheels_[j].staticLoad;
     }
     Eigen::VectorXd P = warmLoads_;
-    solver_.solve(a, C, G, P, 1e-6 * (1.0 + P.maxCoeff()));
+    try {
+        solver_.solve(a, C, G, P, 1e-6 * (1.0 + P.maxCoeff()));
+    } catch (const NumericalError& err) {
+        int worst = 0;
+        for (int j = 0; j < nw; ++j)
+            if (std::abs(a[j]) > std::abs(a[worst])) worst = j;
+        std::ostringstream msg;
+        msg << err.what() << " at t = " << state.getTime() << " s, wheel " << worst / 2 + 1
+            << (worst % 2 ? " right" : " left") << ", x = " << e.x[worst]
+            << " m (compression " << a[worst] * 1e3 << " mm; is the time step too large?)";
+        throw NumericalError(msg.str());
+    }
     warmLoads_ = P;
     const Eigen::VectorXd deflection = C * P;
     for (int j = 0; j < nw; ++j) {

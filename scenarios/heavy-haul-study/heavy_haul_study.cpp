@@ -43,6 +43,16 @@ std::string resolveData(const std::vector<SearchDir>& path, const std::string& s
                      "an existing file or the name of a " + suffix + " file on the search path");
 }
 
+std::string numberText(double v);
+
+void requireDistinct(const std::vector<double>& values, const std::string& key) {
+    for (size_t i = 0; i < values.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (values[i] == values[j])
+                throw InputError(InputLocation{"scenario parameters", 0, key},
+                                 numberText(values[i]) + " (twice)", "distinct values");
+}
+
 std::string numberText(double v) {
     std::ostringstream s;
     s << v;
@@ -88,6 +98,13 @@ public:
             speeds = {5, 60, 100};
         }
         const std::vector<double> seeds = p.numbers("seeds");
+        requireDistinct(loads, "axle_loads");
+        requireDistinct(speeds, "speeds");
+        requireDistinct(seeds, "seeds");
+        for (double s : seeds)
+            if (s != std::floor(s))
+                throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
+                                 "whole numbers");
         const std::string track = resolveData(trackSearchPath(), ".toml", p.string("track"), "track");
         double slowest = 1e300;
         for (double v : speeds) slowest = std::min(slowest, v);
