@@ -264,10 +264,11 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 // so restore orthogonality and unit M-norm to round-off.
                 orthogonalise(full.mass, X0, g0Factor, Z, Znew);
                 const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
-                if (zz.info() != Eigen::Success)
-                    throw NumericalError("reduceModel: Krylov block " + std::to_string(block + 1) +
-                                         " at " + formatValue(fHz) +
-                                         " Hz lost rank after deflation");
+                if (zz.info() != Eigen::Success) {
+                    // Only round-off was left (the space is exhausted): end this sequence.
+                    stats.deflatedVectors += static_cast<int>(Znew.cols());
+                    break;
+                }
                 Znew = zz.matrixU().solve<Eigen::OnTheRight>(Znew);
                 stats.krylovVectors += static_cast<int>(Znew.cols());
                 start = Znew;

@@ -4,6 +4,7 @@
 #include "common/input_error.h"
 #include "track/sparse_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -35,8 +36,15 @@ void forEachWheel(const MovingAxleLoads& loads, const std::array<double, 2>& sta
                   const std::array<double, 2>& end, double t, Visit&& visit) {
     for (double offset : loads.axleOffsets) {
         const double x = loads.leadPositionAtStart + loads.speed * t + offset;
-        for (int r = 0; r < 2; ++r)
-            if (x >= start[r] && x <= end[r]) visit(r, x, loads.wheelLoad);
+        for (int r = 0; r < 2; ++r) {
+            if (x < start[r] || x > end[r]) continue;
+            double weight = 1.0;
+            if (loads.rampLength > 0.0) {
+                const double s = std::min(1.0, std::min(x - start[r], end[r] - x) / loads.rampLength);
+                weight = s * s * (3.0 - 2.0 * s); // smoothstep: C¹ at both ends of the ramp
+            }
+            visit(r, x, weight * loads.wheelLoad);
+        }
     }
 }
 

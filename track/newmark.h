@@ -25,6 +25,12 @@ struct MovingAxleLoads {
     double wheelLoad = 0.0;          ///< N per wheel, downward
     double speed = 0.0;              ///< m/s
     double leadPositionAtStart = 0.0;///< m
+    /// Length (m) over which a wheel's load builds up after it enters the modelled rail and
+    /// dies down before it leaves, by the smoothstep 3s² − 2s³ of s = distance to the nearer
+    /// rail end / rampLength: the blend the coupled run uses at the ends of the FE section
+    /// (plugins/track_subgrade). 0: the full load from the first node to the last (a wheel
+    /// entering or leaving is then a step load at the cut face).
+    double rampLength = 0.0;
 };
 
 struct NewmarkSettings {

@@ -1,7 +1,11 @@
-// Reduced against full-order Newmark under a moving four-axle load at 100 km/h: the issue's
-// bounds (peak probe stress within 2 %, peak probe acceleration within 10 % after a 100 Hz
-// low-pass). Labelled validation: it takes ~10 s and states a target the method is
-// measured against (docs/reduction.md), not a unit property.
+// Reduced against full-order Newmark under a moving four-axle load at 100 km/h on the small
+// hand-built stand-in. The stand-in's lattice soil has 700 of its 1 594 modes below 100 Hz
+// (docs/reduction.md), so no basis much smaller than the model reproduces its dynamics: it
+// checks the machinery instead. With a basis that spans the whole space and every coordinate
+// dynamic, the reduced run (rows, Hermite loads, projected damping, Newmark on the reduced
+// equations) must equal the full-order run to round-off; with the quasi-static split it must
+// still give the exact start (static equilibrium). The accuracy bounds on a meshed
+// track are the validation test test_reduced_vs_full_fe_track.cpp.
 #include "track/model_reduction.h"
 #include "track/newmark.h"
 
@@ -9,58 +13,45 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 namespace trackbed::track {
 namespace {
 
-class ReducedVersusFull : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        full_ = new FullModel(testing::makeSmallTrackModel());
-        reduced_ = new ReducedModel(reduceModel(*full_, ReductionSettings{}));
-    }
-    static void TearDownTestSuite() {
-        delete reduced_;
-        delete full_;
-    }
-    static FullModel* full_;
-    static ReducedModel* reduced_;
-};
-FullModel* ReducedVersusFull::full_ = nullptr;
-ReducedModel* ReducedVersusFull::reduced_ = nullptr;
+TEST(ReducedVersusFull, CompleteBasisReproducesFullOrderNewmark) {
+    testing::SmallTrackSettings s;
+    s.length = 4.8;       // 8 bays, 3 lattice layers: 300-odd DOF, a few seconds in all
+    s.latticeDepth = 3;
+    s.latticeWidth = 5;
+    const FullModel full = testing::makeSmallTrackModel(s);
+    ReductionSettings rs;
+    rs.krylovBlocks = 60;             // until deflation ends it: the whole space
+    rs.krylovBlockSize = full.dofCount;
+    rs.deflationTolerance = 1e-8;
+    rs.dynamicCutoffHz = 1e9;         // every coordinate dynamic
+    rs.shiftFrequenciesHz = {0.0, 50.0};
+    const ReducedModel red = reduceModel(full, rs);
+    ASSERT_EQ(red.size(), full.dofCount) << red.method;
+    ASSERT_EQ(red.dynamicCount, red.size());
 
-TEST_F(ReducedVersusFull, MovingFourAxleLoadMatchesFullOrderNewmark) {
-    const FullModel& full = *full_;
-    const ReducedModel& red = *reduced_;
     MovingAxleLoads loads;
-    // The two bogies at the coupled ends of two wagons (1.83 m wheelbase, 2.2 m apart).
-    loads.axleOffsets = {0.0, -1.83, -4.03, -5.86};
-    loads.wheelLoad = 1.5e5;          // 30 t axle
-    loads.speed = 100.0 / 3.6;        // 100 km/h
+    loads.axleOffsets = {0.0, -1.83, -4.03, -5.86}; // two bogies of coupled 30 t wagons
+    loads.wheelLoad = 1.5e5;
+    loads.speed = 100.0 / 3.6;
     loads.leadPositionAtStart = 0.3;
     NewmarkSettings ns;
-    ns.timeStep = 2.5e-4; // 16 steps per period at 250 Hz: both runs resolve 0–100 Hz well
-    ns.duration = (full.rails[0].x.back() - 0.3 + 5.86) / loads.speed;
+    ns.timeStep = 2.5e-4;
+    ns.duration = 0.2;
     const ProbeHistories f = runFullOrderNewmark(full, loads, ns);
     const ProbeHistories r = runReducedNewmark(red, loads, ns);
-    const Eigen::MatrixXd af = lowPassZeroPhase(f.accelerationZ, ns.timeStep, 100.0);
-    const Eigen::MatrixXd ar = lowPassZeroPhase(r.accelerationZ, ns.timeStep, 100.0);
-    for (Eigen::Index p = 0; p < f.stressZZ.cols(); ++p) {
-        const double sf = f.stressZZ.col(p).cwiseAbs().maxCoeff();
-        const double sr = r.stressZZ.col(p).cwiseAbs().maxCoeff();
-        const double peakAf = af.col(p).cwiseAbs().maxCoeff();
-        const double peakAr = ar.col(p).cwiseAbs().maxCoeff();
-        // The bounds.
-        EXPECT_NEAR(sr, sf, 0.02 * sf) << "probe " << p << " peak σzz";
-        EXPECT_NEAR(peakAr, peakAf, 0.10 * peakAf) << "probe " << p << " peak az (≤ 100 Hz)";
-        std::printf("probe %d depth %.2f: peak stress full %.4g reduced %.4g (%.3f %%), "
-                    "peak accel full %.4g reduced %.4g (%.3f %%)\n",
-                    static_cast<int>(p), full.probes[p].depth, sf, sr, 100 * (sr - sf) / sf,
-                    peakAf, peakAr, 100 * (peakAr - peakAf) / peakAf);
-    }
-    std::printf("reduced %d coordinates (%d dynamic), %s; wall full %.3f s reduced %.3f s\n",
-                red.size(), red.dynamicCount, red.method.c_str(), f.wallSeconds, r.wallSeconds);
+    // Same linear recurrence in another basis: the difference is round-off amplified by
+    // the Ritz pencil's condition (~1e7 on this stand-in, see test_model_reduction.cpp),
+    // i.e. ~1e-9 of the signal; 1e-6 of the peak is the bound.
+    const double tolerance = 1e-6;
+    EXPECT_LT((r.stressZZ - f.stressZZ).cwiseAbs().maxCoeff(),
+              tolerance * f.stressZZ.cwiseAbs().maxCoeff());
+    EXPECT_LT((r.displacementZ - f.displacementZ).cwiseAbs().maxCoeff(),
+              tolerance * f.displacementZ.cwiseAbs().maxCoeff());
+    EXPECT_LT((r.accelerationZ - f.accelerationZ).cwiseAbs().maxCoeff(),
+              tolerance * f.accelerationZ.cwiseAbs().maxCoeff());
 }
 
 } // namespace
