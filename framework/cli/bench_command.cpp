@@ -1,15 +1,125 @@
-// PLACEHOLDER: this command is not built yet; it is replaced by its real implementation.
+// trackbed bench coupled: the coupled-run benchmark of bench/README.md. Each prints
+// its figures and ends with one line holding a JSON object. (The reduction, track, contact
+// and vehicle benchmarks are the programs in bench/<name>/.)
 #include "framework/cli/commands.h"
 
-#include <CLI/CLI.hpp>
+#include "common/input_error.h"
+#include "framework/api/track_coupling.h"
+#include "framework/plugin/plugin_host.h"
+#include "framework/plugin/search_paths.h"
+#include "framework/run/case_runner.h"
+#include "framework/run/sweep_runner.h"
 
-#include <stdexcept>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sys/resource.h>
+
+namespace fs = std::filesystem;
 
 namespace trackbed::cli {
 
+namespace {
+
+double peakRssGiB() {
+    struct rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / (1024.0 * 1024.0); // ru_maxrss is in KiB on Linux
+}
+
+std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
+                     const std::string& name) {
+    if (fs::exists(name)) return name;
+    for (const auto& f : findFiles(path, suffix))
+        if (f.name == name && !f.shadowed) return f.path;
+    throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
+                     "an existing file or a " + suffix + " name on the search path");
+}
+
+struct CoupledOptions {
+    int cars = 8;
+    double speedKmh = 100, axleLoad = 30, timeStep = 1e-4;
+    std::string track = "heavy-haul", damping = "full", cache = "bench-cache";
+    bool irregularity = true;
+};
+
+void runCoupled(const CoupledOptions& o) {
+    PluginHost& host = PluginHost::instance();
+    host.loadAll();
+    CaseSpec spec;
+    spec.id = "bench_coupled";
+    spec.vehicleFile = findData(vehicleSearchPath(), ".urdf",
+                                "wagon-" + std::to_string(static_cast<int>(o.axleLoad)) + "t");
+    spec.trackFile = findData(trackSearchPath(), ".toml", o.track);
+    spec.cars = o.cars;
+    spec.speedKmh = o.speedKmh;
+    spec.axleLoadT = o.axleLoad;
+    spec.timeStep = o.timeStep;
+    spec.modalTrackDamping = o.damping == "modal";
+    spec.irregularity.enabled = o.irregularity;
+    for (double d : {0.0, 0.7, 3.0, 9.0}) spec.probes.push_back({d, 0.0, -1.0, "centreline"});
+    RunSettings settings;
+    const fs::path out = fs::temp_directory_path() / "trackbed-bench-coupled";
+    fs::remove_all(out);
+    settings.outDir = out.string();
+    settings.cacheDir = o.cache;
+    // Build (or load) the track model first: the benchmark times the run, not the reduction.
+    const auto prep = std::chrono::steady_clock::now();
+    {
+        CouplingSetup setup;
+        setup.trackFile = spec.trackFile;
+        setup.cacheDir = settings.cacheDir;
+        setup.probes = spec.probes;
+        host.registry().makeTrackCoupling(settings.couplingName)->prepare(setup);
+    }
+    const double prepSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - prep).count();
+    const CaseResult r = runCase(spec, settings, host.registry(), {});
+    if (!r.ok) throw std::runtime_error("benchmark case failed: " + r.error);
+    const auto s = nlohmann::json::parse(r.summaryJson);
+    nlohmann::json j;
+    j["benchmark"] = "coupled";
+    j["cars"] = o.cars;
+    j["speed_kmh"] = o.speedKmh;
+    j["axle_load_t"] = o.axleLoad;
+    j["time_step_s"] = o.timeStep;
+    j["track_damping"] = o.damping;
+    j["wall_s"] = s["wall_time_s"];
+    j["simulated_s"] = s["simulated_time_s"];
+    j["wall_per_simulated"] = s["wall_time_s"].get<double>() / s["simulated_time_s"].get<double>();
+    j["steps"] = s["steps"];
+    j["model_prepare_s"] = prepSeconds;
+    j["dynamic_coordinates"] = s["track_model"]["dynamic_coordinates"];
+    j["peak_rss_GiB"] = peakRssGiB();
+    std::printf("coupled: %d cars, %.0f km/h, %.0f t, dt %.2g s, %s damping\n", o.cars, o.speedKmh,
+                o.axleLoad, o.timeStep, o.damping.c_str());
+    std::printf("  wall %.1f s for %.2f s simulated (ratio %.1f), %ld steps, peak RSS %.2f GiB\n",
+                j["wall_s"].get<double>(), j["simulated_s"].get<double>(),
+                j["wall_per_simulated"].get<double>(), j["steps"].get<long>(), peakRssGiB());
+    std::printf("%s\n", j.dump().c_str());
+}
+
+} // namespace
+
 void addBenchCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("bench", "(not yet available)");
-    cmd->callback([] { throw std::runtime_error("this command is not available yet"); });
+    CLI::App* bench = app.add_subcommand("bench", "Benchmarks of the coupled run (see bench/README.md)");
+    bench->require_subcommand(1);
+    auto o = std::make_shared<CoupledOptions>();
+    CLI::App* coupled = bench->add_subcommand(
+        "coupled", "One coupled case (default: 30 t, 100 km/h, 8 cars, heavy-haul track)");
+    coupled->add_option("--cars", o->cars, "cars")->check(CLI::Range(1, 20));
+    coupled->add_option("--speed", o->speedKmh, "km/h")->check(CLI::Range(1.0, 120.0));
+    coupled->add_option("--axle-load", o->axleLoad, "t (selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
+    coupled->add_option("--time-step", o->timeStep, "s")->check(CLI::Range(1e-6, 1e-2));
+    coupled->add_option("--track", o->track, "track description");
+    coupled->add_option("--track-damping", o->damping, "full|modal")->check(CLI::IsMember({"full", "modal"}));
+    coupled->add_option("--cache", o->cache, "reduced-model cache folder");
+    coupled->add_flag("!--smooth", o->irregularity, "no irregularity");
+    coupled->callback([o] { runCoupled(*o); });
 }
 
 } // namespace trackbed::cli

@@ -3,6 +3,7 @@
 #include "common/input_error.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/registry.h"
+#include "framework/plugin/search_paths.h"
 #include "framework/run/case_output.h"
 #include "vehicles/vehicle_description.h"
 
@@ -42,9 +43,32 @@ std::string formatDuration(double seconds) {
 
 } // namespace
 
+namespace {
+
+// A case may name its vehicle and track by file name ("wagon-25t.urdf") or stem
+// ("wagon-25t"): resolved on the search paths (search_paths.h); an existing path is kept.
+std::string resolveDataFile(const std::string& nameOrPath, const std::vector<SearchDir>& path,
+                            const std::string& suffix, const std::string& caseId,
+                            const std::string& key) {
+    if (fs::exists(nameOrPath)) return nameOrPath;
+    std::string stem = fs::path(nameOrPath).filename().string();
+    if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+        stem.resize(stem.size() - suffix.size());
+    for (const auto& f : findFiles(path, suffix))
+        if (f.name == stem && !f.shadowed) return f.path;
+    throw InputError(InputLocation{"case " + caseId, 0, key}, "\"" + nameOrPath + "\"",
+                     "an existing file or the name of a " + suffix + " file on the search path");
+}
+
+} // namespace
+
 int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
              Registry& registry) {
-    const std::vector<CaseSpec> cases = scenario.cases(params);
+    std::vector<CaseSpec> cases = scenario.cases(params);
+    for (auto& c : cases) {
+        c.vehicleFile = resolveDataFile(c.vehicleFile, vehicleSearchPath(), ".urdf", c.id, "vehicle");
+        c.trackFile = resolveDataFile(c.trackFile, trackSearchPath(), ".toml", c.id, "track");
+    }
     // Every case needs its own folder: two cases with one id would write into one.
     std::set<std::string> ids;
     for (const auto& c : cases) {
