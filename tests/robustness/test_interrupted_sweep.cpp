@@ -82,7 +82,9 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
 
     // Fixed seed: the kill moments are random but the test is repeatable.
     std::mt19937 rng(20240611u);
-    std::uniform_real_distribution<double> moment(0.1 * wall, 0.9 * wall);
+    // Early moments: a killed run must not get to finish (its speed varies with the load).
+    std::uniform_real_distribution<double> moment(0.02 * wall, 0.4 * wall);
+    bool interruptedMidSweep = false;
     const std::string out = dir + "/killed";
     std::map<std::string, Finished> before;
     for (int round = 0; round < 3; ++round) {
@@ -99,9 +101,11 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
             EXPECT_EQ(now.at(id).summary, f.summary) << id << " was redone";
             EXPECT_EQ(now.at(id).mtime, f.mtime) << id << " was rewritten";
         }
+        interruptedMidSweep = interruptedMidSweep || now.size() < 3;
         before = now;
         std::printf("round %d: killed after %zu finished case(s)\n", round, now.size());
     }
+    EXPECT_TRUE(interruptedMidSweep) << "no kill landed before the sweep finished: the test checked nothing";
     const Outcome last = runTrackbed(tinyRunArgs(out, kSweep), dir + "/last.err");
     ASSERT_EQ(last.exitCode, 0) << last.err;
     const auto after = finishedCases(out, ids);
