@@ -41,21 +41,8 @@ endfunction()
 
 trackbed_add_fuzzer(fuzz_track_description
   SOURCES fuzz_track_description.cpp ${P}/track/track_description.cpp)
-# clang 14 rejects a lambda capturing a structured binding (allowed from C++20, clang >= 16),
-# which parseVehicle does once; until that loop names its element, the fuzz build compiles
-# a copy with the binding spelled out (the same code otherwise). docs/robustness.md.
-set(VEHICLE_DESCRIPTION_SOURCE ${P}/vehicles/vehicle_description.cpp)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VEHICLE_DESCRIPTION_SOURCE})
-file(READ ${VEHICLE_DESCRIPTION_SOURCE} vehicle_text)
-string(REPLACE "for (const auto& [name, b] : links) {"
-  "for (const auto& named_link : links) {\n        const std::string& name = named_link.first;"
-  vehicle_text_clang "${vehicle_text}")
-if(NOT vehicle_text_clang STREQUAL vehicle_text)
-  set(VEHICLE_DESCRIPTION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/vehicle_description_clang14.cpp)
-  file(WRITE ${VEHICLE_DESCRIPTION_SOURCE} "${vehicle_text_clang}")
-endif()
 trackbed_add_fuzzer(fuzz_vehicle_urdf
-  SOURCES fuzz_vehicle_urdf.cpp ${VEHICLE_DESCRIPTION_SOURCE}
+  SOURCES fuzz_vehicle_urdf.cpp ${P}/vehicles/vehicle_description.cpp
           ${P}/vehicles/urdf_rail_tags.cpp
   LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model trackbed::tinyxml)
 trackbed_add_fuzzer(fuzz_irregularity_spec

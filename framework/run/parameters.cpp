@@ -60,13 +60,15 @@ void validate(const ParameterSpec& spec, const std::string& text, const std::str
     }
     case ParameterSpec::Type::Integer: {
         double x;
-        if (!parseNumber(text, x) || x != std::floor(x))
+        // 2^53: beyond it a double no longer holds every integer.
+        if (!parseNumber(text, x) || x != std::floor(x) || std::abs(x) > 9007199254740992.0)
             throw InputError(where, "\"" + text + "\"", typeName(spec.type));
         if (x < spec.min || x > spec.max) throw InputError(where, text, "an integer " + rangeText(spec));
         break;
     }
     case ParameterSpec::Type::NumberList: {
         auto parts = splitList(text);
+        if (!text.empty() && text.back() == ',') parts.push_back(""); // "50,100," has an empty last element
         if (parts.empty()) throw InputError(where, "\"" + text + "\"", typeName(spec.type));
         for (const auto& p : parts) {
             double x;
