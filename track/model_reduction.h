@@ -23,22 +23,26 @@
 namespace trackbed::track {
 
 struct ReductionSettings {
-    /// Krylov enrichment blocks after the static block (0: static Ritz vectors only).
-    /// Each block adds at most one vector per rail seat (the soil sees the rails only
-    /// through the seats), so many small blocks are needed; 20 measured in
-    /// docs/reduction.md.
-    int krylovBlocks = 20;
+    /// Krylov enrichment blocks after the static block (0: static Ritz vectors only), at
+    /// each shift. Each block adds about one vector per rail seat (the soil sees the rails
+    /// only through the seats). 6: measured on the meshed 12 m test track
+    /// (docs/reduction.md), worst peak az error against full order: 3 blocks −7.7 %,
+    /// 6 −5.4 %, 8 −8.3 %, 10 +4.4 %, 20 −1.9 % (not monotone); 6 is the smallest with
+    /// half the 10 % bound left, and the default track builds it in minutes.
+    int krylovBlocks = 6;
     /// Vectors per Krylov block (at most; fewer if deflation drops dependent ones).
     int krylovBlockSize = 200;
     /// A Krylov direction whose M-norm, after orthogonalisation against the basis, is below
     /// this fraction of its norm before is dependent and dropped.
     double deflationTolerance = 1e-7;
     /// Coordinates with a frequency at or below this are dynamic, the rest quasi-static.
-    /// 1000 Hz: measured (docs/reduction.md): at 300 Hz the high Ritz vectors, which still
-    /// carry unconverged low-frequency content, lose too much when made quasi-static.
-    double dynamicCutoffHz = 1000.0;
+    /// 300 Hz: measured (docs/reduction.md) to cost nothing against 1000 Hz on the meshed
+    /// test track (the Ritz values of a few shift-0 blocks cluster low), while it keeps the
+    /// fastest dynamic coordinate slow for the coupled run's explicit integrator.
+    double dynamicCutoffHz = 300.0;
     /// Shift frequencies f_j (Hz) of the Krylov sequences; krylovBlocks blocks at each.
-    /// Empty: shift 0 only. A shift above 0 needs an indefinite LDLᵀ factor of K − σM.
+    /// Empty: shift 0 only (the default: shifts 0, 25, 50, 75, 100 Hz measured worse on the
+    /// meshed test track, and each needs a slow indefinite LDLᵀ factor of K − σM).
     std::vector<double> shiftFrequenciesHz;
 
     /// Canonical text of every setting (part of the cache key).

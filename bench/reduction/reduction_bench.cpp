@@ -32,6 +32,8 @@ double peakRssGiB() {
 
 int main(int argc, char** argv) {
     using namespace trackbed::track;
+    // Line-buffered even into a file: a long run shows how far it got.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     std::string trackFile = std::string(TRACKBED_SOURCE_DIR) + "/tracks/heavy-haul.toml";
     std::string cacheDir = "/tmp";
     double newmarkSeconds = 0.0;

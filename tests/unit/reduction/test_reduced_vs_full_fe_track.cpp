@@ -4,7 +4,7 @@
 // ReductionSettings gives every probe's peak σzz within 2 % and peak vertical acceleration
 // within 10 % after a 100 Hz low-pass, against full-order Newmark on the same mesh; and the
 // full-order statics at the probes to round-off. Minutes (the full-order reference).
-// Measured with the defaults: worst peak σzz −0.13 %, worst peak az −1.9 % (docs/reduction.md).
+// Measured with the defaults: worst peak σzz +0.34 %, worst peak az −5.4 % (docs/reduction.md).
 #include "track/assembly.h"
 #include "track/model_reduction.h"
 #include "track/newmark.h"
