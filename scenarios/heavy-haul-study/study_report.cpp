@@ -138,7 +138,7 @@ void plot(const std::string& outDir, const std::string& name, const std::string&
         std::ofstream gp(path);
         gp << "set terminal " << (png ? "png size 900,600" : term) << "\n";
         gp << "set output '" << (fs::path(outDir) / (name + (png ? ".png" : ".svg"))).string() << "'\n";
-        gp << "set grid\nset key outside right\nset datafile separator ','\n" << script;
+        gp << "set termoption noenhanced\nset grid\nset key outside right\nset datafile separator ','\n" << script;
         gp.close();
         const std::string cmd = "gnuplot '" + path + "' >/dev/null 2>&1";
         if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: gnuplot failed for %s\n", name.c_str());
@@ -262,6 +262,8 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
                     if (speedRows[i][col].empty()) continue;
                     const double v = std::atof(head[col].c_str() + 1);
                     if (!c.speeds.count(v)) continue;
+                    // The static reference run has no acceleration to compare.
+                    if (q == "acceleration" && v == reference) continue;
                     const double study = std::atof(speedRows[i][col].c_str());
                     const Cell* cell = find(c, 30.0, v, centre, d);
                     const double ours = !cell ? NAN : (q == "stress" ? cell->sigmaKPa : cell->azMs2);
@@ -357,7 +359,11 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
             while (std::getline(hs, h, ',')) names.push_back(h);
             for (const char* q : {"sigma_zz_kPa", "az_m_s2"}) {
                 std::ostringstream s;
-                s << "set xlabel 'time (s)'\nset ylabel '" << q << "'\nset key autotitle columnhead\n";
+                s << "set xlabel 'time (s)'\nset ylabel '"
+                  << (std::string(q) == "sigma_zz_kPa" ? "vertical stress, compression positive (kPa)"
+                                                       : "vertical acceleration (m/s^2)")
+                  << "'\nset title '" << num(heaviest) << " t, " << num(fastest)
+                  << " km/h, centreline'\n";
                 bool any = false;
                 for (double d : {0.0, 0.7, 3.0, 9.0}) {
                     std::ostringstream want;
