@@ -13,6 +13,9 @@
 
 #include <sys/resource.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -130,6 +133,20 @@ int main(int argc, char** argv) {
     std::printf("derivative evaluation, 64 wheel loads, %d dynamic coordinates: %.1f us\n", nd,
                 derivativeSeconds * 1e6);
 
+    // Explicit-step limits the dynamic coordinates set for the coupled run's RK3 (stability
+    // interval on the imaginary axis √3, on the negative real axis 2.51; Hairer & Wanner,
+    // Solving ODEs II, §IV.2): oscillation ω_max·h ≤ √3, the fastest damping rate ≤ 2.51.
+    const double omegaMax = nd > 0 ? std::sqrt(red.omegaSquared[nd - 1]) : 0.0;
+    const double dampingMax =
+        nd > 0 ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(red.damping, Eigen::EigenvaluesOnly)
+                     .eigenvalues()
+                     .maxCoeff()
+               : 0.0;
+    const double rk3Step = std::min(std::sqrt(3.0) / omegaMax, 2.51 / dampingMax);
+    std::printf("dynamic coordinates: highest %.0f Hz, largest damping rate %.0f 1/s, RK3 step "
+                "limit from the track ~%.2g s\n",
+                omegaMax / (2 * M_PI), dampingMax, rk3Step);
+
     // 5. Optional Newmark comparison.
     double ratio = 0, stressErr = 0, accErr = 0;
     if (newmarkSeconds > 0) {
@@ -164,9 +181,11 @@ int main(int argc, char** argv) {
                 "\"dynamic_dof\":%d,\"reduction_s\":%.2f,\"factor_GB\":%.3f,\"cache_save_s\":%.3f,"
                 "\"cache_load_s\":%.3f,\"peak_rss_GiB\":%.2f,\"derivative_64_loads_us\":%.2f,"
                 "\"newmark_s\":%.2f,\"newmark_wall_ratio\":%.5f,\"newmark_peak_stress_err\":%.4f,"
-                "\"newmark_peak_accel_err\":%.4f}\n",
+                "\"newmark_peak_accel_err\":%.4f,\"max_dynamic_hz\":%.1f,\"rk3_step_limit_s\":%.3g,"
+                "\"krylov_vectors\":%d,\"static_vectors\":%d}\n",
                 full.dofCount, buildSeconds, red.size(), nd, stats.totalSeconds,
                 stats.factorBytes / 1e9, saveSeconds, loadSeconds, peakRssGiB(),
-                derivativeSeconds * 1e6, newmarkSeconds, ratio, stressErr, accErr);
+                derivativeSeconds * 1e6, newmarkSeconds, ratio, stressErr, accErr,
+                omegaMax / (2 * M_PI), rk3Step, stats.krylovVectors, stats.staticVectors);
     return loaded ? 0 : 1;
 }
