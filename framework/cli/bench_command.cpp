@@ -93,6 +93,11 @@ void runCoupled(const CoupledOptions& o) {
     j["wall_per_simulated"] = s["wall_time_s"].get<double>() / s["simulated_time_s"].get<double>();
     j["steps"] = s["steps"];
     j["model_prepare_s"] = prepSeconds;
+    if (s.contains("timing")) {
+        j["track_contact_s"] = s["timing"]["track_contact_s"];
+        j["vehicle_and_output_s"] = s["wall_time_s"].get<double>() - s["timing"]["track_contact_s"].get<double>();
+        j["rhs_evaluations"] = s["timing"]["force_evaluations"];
+    }
     j["dynamic_coordinates"] = s["track_model"]["dynamic_coordinates"];
     j["peak_rss_GiB"] = peakRssGiB();
     std::printf("coupled: %d cars, %.0f km/h, %.0f t, dt %.2g s, %s damping\n", o.cars, o.speedKmh,

@@ -292,7 +292,14 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                                              wall, simulated, steps, method);
         summary["track_model"] = nlohmann::json::parse(coupling->modelSummaryJson());
         summary["front_axle_x0_m"] = x0;
-        summary["track_model"].erase("origin"); // differs between a first run and a rerun
+        // Timings and the model's origin differ between runs: kept out of the summary proper.
+        summary["track_model"].erase("origin");
+        if (summary["track_model"].contains("track_contact_seconds")) {
+            summary["timing"]["track_contact_s"] = summary["track_model"]["track_contact_seconds"];
+            summary["timing"]["force_evaluations"] = summary["track_model"]["force_evaluations"];
+            summary["track_model"].erase("track_contact_seconds");
+            summary["track_model"].erase("force_evaluations");
+        }
         if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 1e-4;
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");

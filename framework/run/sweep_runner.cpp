@@ -200,6 +200,7 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
             e["error"] = r.error;
         }
         e.erase("wall_time_s"); // keeps the sweep summary identical between reruns
+        e.erase("timing");
         list.push_back(e);
     }
     summary["cases"] = list;

@@ -204,7 +204,12 @@ std::string TrackSubgradeCoupling::modelSummaryJson() const {
       << ", \"blend_length_m\": " << track_->blendLength
       << ", \"equivalent_track\": {\"stiffness_N_m\": " << track_->equivalent.stiffness
       << ", \"mass_kg\": " << track_->equivalent.mass << ", \"damping_N_s_m\": " << track_->equivalent.damping
-      << "}, \"method\": \"" << rm.method << "\", \"origin\": \"" << origin_ << "\"}";
+      << "}, \"method\": \"" << rm.method << "\", \"origin\": \"" << origin_ << "\"";
+    if (force_) {
+        j << ", \"track_contact_seconds\": " << force_->calcForceSeconds()
+          << ", \"force_evaluations\": " << force_->calcForceCalls();
+    }
+    j << "}";
     return j.str();
 }
 

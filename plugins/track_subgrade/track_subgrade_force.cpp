@@ -2,6 +2,7 @@
 
 #include "common/input_error.h"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -152,6 +153,7 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
 void TrackSubgradeForce::calcForce(const SimTK::State& state,
                                    SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    const auto start = std::chrono::steady_clock::now();
     ContactEvaluation& e = scratch_;
     evaluate(state, e);
     const int nw = wheelCount();
@@ -188,6 +190,8 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
         zdot[z0 + 2 * nd_ + j] = z[z0 + 2 * nd_ + nw + j];
         zdot[z0 + 2 * nd_ + nw + j] = e.eqAcceleration[j];
     }
+    calcForceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++calcForceCalls_;
 }
 
 } // namespace trackbed::track_subgrade

@@ -66,6 +66,9 @@ public:
     int zSize() const { return 2 * nd_ + 2 * wheelCount(); }
     SimTK::ZIndex zStart() const { return zStart_; }
     SimTK::SubsystemIndex subsystem() const { return subsystem_; }
+    /// Wall time spent in calcForce (track and contact) and the number of calls so far.
+    double calcForceSeconds() const { return calcForceSeconds_; }
+    long calcForceCalls() const { return calcForceCalls_; }
 
 private:
     SimTK::SubsystemIndex subsystem_;
@@ -79,6 +82,8 @@ private:
     mutable WheelLoadSolver solver_;
     mutable Eigen::VectorXd warmLoads_;
     mutable ContactEvaluation scratch_;
+    mutable double calcForceSeconds_ = 0.0;
+    mutable long calcForceCalls_ = 0;
 };
 
 } // namespace trackbed::track_subgrade
