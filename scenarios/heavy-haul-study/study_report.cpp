@@ -71,25 +71,15 @@ struct Table {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
     void write(const std::string& base, const std::string& title) const {
-        std::ostringstream csv, md;
+        std::ostringstream csv;
         for (size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
         csv << '\n';
         for (const auto& r : rows) {
             for (size_t i = 0; i < r.size(); ++i) csv << (i ? "," : "") << r[i];
             csv << '\n';
         }
-        md << "### " << title << "\n\n|";
-        for (const auto& h : header) md << ' ' << h << " |";
-        md << "\n|";
-        for (size_t i = 0; i < header.size(); ++i) md << "---|";
-        md << '\n';
-        for (const auto& r : rows) {
-            md << '|';
-            for (const auto& v : r) md << ' ' << v << " |";
-            md << '\n';
-        }
         writeFileAtomically(base + ".csv", csv.str());
-        writeFileAtomically(base + ".md", md.str());
+        writeFileAtomically(base + ".md", markdown(title));
     }
     std::string markdown(const std::string& title) const {
         std::ostringstream md;
