@@ -43,12 +43,12 @@ public:
     void matrix(const Eigen::MatrixXd& m) {
         pod<std::int64_t>(m.rows());
         pod<std::int64_t>(m.cols());
-        buf_.append(reinterpret_cast<const char*>(m.data()), sizeof(double) * m.size());
+        if (m.size() > 0) buf_.append(reinterpret_cast<const char*>(m.data()), sizeof(double) * m.size());
     }
     void vector(const Eigen::VectorXd& v) { matrix(Eigen::MatrixXd(v)); }
     void doubles(const std::vector<double>& v) {
         pod<std::uint64_t>(v.size());
-        buf_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
+        if (!v.empty()) buf_.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * v.size());
     }
     const std::string& bytes() const { return buf_; }
 
@@ -102,6 +102,7 @@ private:
     }
     void take(void* out, size_t n) {
         need(n);
+        if (n == 0) return; // an empty matrix has no storage: memcpy(nullptr, …) is undefined
         std::memcpy(out, p_, n);
         p_ += n;
     }
@@ -183,7 +184,8 @@ ReducedModel decode(const char* data, size_t size) {
     if (!r.atEnd() || m.probeStressZZRows.rows() != P || m.probeStressZZRows.cols() != n ||
         m.probeDisplacementZRows.rows() != P || m.probeDisplacementZRows.cols() != n ||
         m.quasiStaticRailFlexibility.rows() != d || m.quasiStaticRailFlexibility.cols() != d ||
-        m.quasiStaticProbeStressZZ.rows() != P || m.quasiStaticProbeDisplacementZ.rows() != P)
+        m.quasiStaticProbeStressZZ.rows() != P || m.quasiStaticProbeDisplacementZ.rows() != P ||
+        m.quasiStaticProbeStressZZ.cols() != d || m.quasiStaticProbeDisplacementZ.cols() != d)
         throw Malformed{};
     return m;
 }
