@@ -17,6 +17,12 @@ namespace {
 constexpr double kBlendLength = 3.0;
 /// A wheel out of contact longer than this has left the rail (s).
 constexpr double kMaxLossOfContact = 0.05;
+/// Below this speed creep is off (m/s, 20 km/h). Kalker's forces act on creepages of the
+/// order velocity/V, so their damping grows as f22/V (about 7e6 N·s/m on a 1.1 t wheelset
+/// at 5 km/h): stiffer than an explicit step of 1e-4 s can follow. The slow runs are the
+/// static reference on a straight, laterally unexcited track, where the creep forces only
+/// damp a lateral motion that is not there.
+constexpr double kCreepMinSpeed = 20.0 / 3.6;
 /// Lateral wheelset displacement at which the flange would have climbed the rail (m).
 constexpr double kDerailmentLateral = 0.03;
 } // namespace
@@ -52,7 +58,8 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
     std::vector<WheelContact> wheels;
     std::vector<WheelsetCreepModel> creep;
     CreepSettings creepSettings;
-    creepSettings.enabled = setup_.creep;
+    creepSettings.enabled = setup_.creep && train.speed >= kCreepMinSpeed;
+    creepOn_ = creepSettings.enabled;
     for (const auto& ws : train.wheelsets) {
         creep.push_back(makeWheelsetCreepModel(creepSettings, ws.wheelRadius, ws.contactHalfSpacing));
         // Zhai's contact constant for a worn (LM-type) freight tread, VALIDATION_DATA §2.1.
@@ -201,7 +208,7 @@ std::string TrackSubgradeCoupling::modelSummaryJson() const {
       << ", \"max_dynamic_frequency_Hz\": "
       << (rm.dynamicCount > 0 ? std::sqrt(rm.omegaSquared[rm.dynamicCount - 1]) / (2 * M_PI) : 0.0)
       << ", \"section_start_m\": " << track_->sectionStart << ", \"section_end_m\": " << track_->sectionEnd
-      << ", \"blend_length_m\": " << track_->blendLength
+      << ", \"blend_length_m\": " << track_->blendLength << ", \"creep\": " << (creepOn_ ? "true" : "false")
       << ", \"equivalent_track\": {\"stiffness_N_m\": " << track_->equivalent.stiffness
       << ", \"mass_kg\": " << track_->equivalent.mass << ", \"damping_N_s_m\": " << track_->equivalent.damping
       << "}, \"method\": \"" << rm.method << "\", \"origin\": \"" << origin_ << "\"";

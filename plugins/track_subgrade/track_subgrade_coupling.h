@@ -35,6 +35,7 @@ public:
 private:
     CouplingSetup setup_;
     std::string origin_; ///< how the reduced model was obtained (cache hit, built in … s)
+    bool creepOn_ = false;
     std::shared_ptr<const CoupledTrack> track_;
     const vehicles::TrainModel* train_ = nullptr;
     TrackSubgradeForce* force_ = nullptr; // owned by the Simbody force subsystem
