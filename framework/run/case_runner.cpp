@@ -243,7 +243,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             coupling->initialize(state);
 
             const double duration = travel / speed;
-            const double dt = spec.timeStep > 0 ? spec.timeStep : 1e-4;
+            const double dt = spec.timeStep > 0 ? spec.timeStep : 2.5e-4; // docs/coupling.md
             SimTK::RungeKutta3Integrator integ(system);
             integ.setFixedStepSize(dt);
             integ.setAllowInterpolation(false);
@@ -300,7 +300,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             summary["track_model"].erase("track_contact_seconds");
             summary["track_model"].erase("force_evaluations");
         }
-        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 1e-4;
+        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 2.5e-4;
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");
         output.commit();

@@ -85,7 +85,10 @@ public:
              "how the static-reference run is computed"},
             {"track_damping", T::String, "full", 0, 0, {"full", "modal"},
              "full: reduced damping matrix as projected; modal: its diagonal only (faster)"},
-            {"time_step", T::Number, "1e-4", 1e-6, 1e-2, {}, "integration step (s)"},
+            // 2.5e-4 s: on the default track (30 t, 100 km/h, 8 cars) it gives the same maxima
+            // as 1e-4 s (stress within 0.02 %, acceleration within 0.3 %) in half the time
+            // (docs/coupling.md); RK3 is stable to ω·dt ≤ √3 and the dynamic band ends at 300 Hz.
+            {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)"},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
         };
     }
