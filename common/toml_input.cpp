@@ -58,7 +58,12 @@ void requireUtf8(const std::string& text, const std::string& name) {
         bool ok = extra >= 0 && i + extra < text.size();
         for (int k = 1; ok && k <= extra; ++k)
             ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-        if (ok && extra == 1) ok = c >= 0xC2; // overlong two-byte forms
+        // Unicode 15, Table 3-7 (well-formed UTF-8): no overlong forms, no surrogates, nothing
+        // above U+10FFFF (toml11 also overflows on a 0xF5 lead byte).
+        const unsigned char c1 = extra > 0 ? static_cast<unsigned char>(text[i + 1]) : 0;
+        if (ok && extra == 1) ok = c >= 0xC2;
+        if (ok && extra == 2) ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 > 0x9F);
+        if (ok && extra == 3) ok = c <= 0xF4 && !(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 > 0x8F);
         if (!ok) {
             char byte[8];
             std::snprintf(byte, sizeof byte, "0x%02X", c);

@@ -50,3 +50,23 @@ TEST(TomlInput, MissingKeyAndWrongTypeAndSyntax) {
     EXPECT_THROW(TomlTable::parseString("a = = 1\n", "bad.toml"), InputError);
     EXPECT_THROW(t.choice("s", {"a", "b"}), InputError);
 }
+
+TEST(TomlInput, MalformedUtf8IsRefusedBeforeParsing) {
+    // Inputs that made toml11 3.7 read past its buffer (fuzz_irregularity_spec): a Latin-1
+    // byte in a quoted key, and a 0xF5 lead byte (above U+10FFFF) in a literal string.
+    const char latin1Bytes[] = "'la\xac" "sS'=1\n";
+    const char f5Bytes[] = "a ='x\xf5\xad\xad\xad '\n";
+    const std::string latin1(latin1Bytes, sizeof latin1Bytes - 1);
+    const std::string f5(f5Bytes, sizeof f5Bytes - 1);
+    for (const std::string& text : {latin1, f5}) {
+        try {
+            TomlTable::parseString(text, "bad.toml");
+            FAIL() << "malformed UTF-8 must be refused";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("UTF-8"), std::string::npos) << e.what();
+        }
+    }
+    // Well-formed multi-byte text is accepted (σ, an em dash, an emoji).
+    auto ok = TomlTable::parseString("# σ — \xf0\x9f\x9a\x82\nkey = \"σzz\"\n", "ok.toml");
+    EXPECT_EQ(ok.string("key"), "σzz");
+}
