@@ -22,34 +22,22 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
     const track::ReducedModel& rm = *reduced;
     const int n = rm.size();
     const int nd = rm.dynamicCount;
-    const int nq = n - nd;
     ct.dynamicCount = nd;
     ct.blendLength = blendLength;
     ct.omegaSquaredDynamic = rm.omegaSquared.head(nd);
     ct.dampingDiagonal = rm.damping.diagonal();
     ct.modalDamping = modalDamping || rm.dampingIsDiagonal;
 
-    int offset = 0;
     for (int r = 0; r < 2; ++r) {
         const auto& rail = rm.rails[r];
         const int nodes = static_cast<int>(rail.x.size());
-        Eigen::MatrixXd rows(2 * nodes, n);
+        Eigen::MatrixXd cols(nd, 2 * nodes);
         for (int k = 0; k < nodes; ++k) {
-            rows.row(2 * k) = rail.uzRows.row(k);
-            rows.row(2 * k + 1) = rail.thetaYRows.row(k);
+            cols.col(2 * k) = rail.uzRows.row(k).head(nd).transpose();
+            cols.col(2 * k + 1) = rail.thetaYRows.row(k).head(nd).transpose();
         }
-        ct.railNodeColsDynamic[r] = rows.leftCols(nd).transpose();
-        Eigen::MatrixXd qs = rows.rightCols(nq);
-        for (int i = 0; i < nq; ++i) qs.col(i) /= std::sqrt(rm.omegaSquared[nd + i]);
-        ct.railNodeColsQuasiStatic[r] = qs.transpose();
-        ct.railOffset[r] = offset;
-        offset += 2 * nodes;
+        ct.railNodeColsDynamic[r] = std::move(cols);
     }
-    // Quasi-static compliance R = U Λ⁻¹ Uᵀ over the rail-node DOFs of both rails.
-    Eigen::MatrixXd U(nq, offset);
-    U.leftCols(ct.railNodeColsQuasiStatic[0].cols()) = ct.railNodeColsQuasiStatic[0];
-    U.rightCols(ct.railNodeColsQuasiStatic[1].cols()) = ct.railNodeColsQuasiStatic[1];
-    ct.railNodeCompliance.noalias() = U.transpose() * U;
 
     ct.sectionStart = std::max(rm.railStart(0), rm.railStart(1));
     ct.sectionEnd = std::min(rm.railEnd(0), rm.railEnd(1));

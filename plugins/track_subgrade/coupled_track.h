@@ -33,14 +33,10 @@ struct CoupledTrack {
     /// Per rail: columns 2k and 2k+1 = uz and θy of rail node k over the dynamic coordinates
     /// (stored as columns so each node's row of Φ is contiguous in memory).
     std::array<Eigen::MatrixXd, 2> railNodeColsDynamic;
-    /// Per rail: the same over the quasi-static coordinates, scaled by 1/ω.
-    std::array<Eigen::MatrixXd, 2> railNodeColsQuasiStatic;
     /// true: only the diagonal of the reduced damping is used (see prepareCoupledTrack).
     bool modalDamping = false;
-    /// Quasi-static compliance between rail-node DOFs (uz, θy of both rails), m/N:
-    /// index of (rail r, node k, component c) is offset[r] + 2k + c.
-    Eigen::MatrixXd railNodeCompliance;
-    std::array<int, 2> railOffset{0, 0};
+    /// The quasi-static compliance between rail-node DOFs is the reduced model's
+    /// quasiStaticRailFlexibility (m/N), indexed by railDofIndex().
     Eigen::VectorXd omegaSquaredDynamic;
     Eigen::VectorXd dampingDiagonal; ///< used when the reduced damping is diagonal
     EquivalentTrack equivalent;

@@ -35,15 +35,6 @@ void TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     origin_ = origin.how;
     track_ = std::make_shared<CoupledTrack>(
         prepareCoupledTrack(reduced, kBlendLength, setup.modalDamping));
-    const auto& rm = *reduced;
-    const int nd = rm.dynamicCount, nq = rm.size() - nd;
-    probeStressQuasiStatic_ = rm.probeStressZZRows.rightCols(nq);
-    probeUzQuasiStatic_ = rm.probeDisplacementZRows.rightCols(nq);
-    for (int i = 0; i < nq; ++i) {
-        const double invOmega = 1.0 / std::sqrt(rm.omegaSquared[nd + i]);
-        probeStressQuasiStatic_.col(i) *= invOmega;
-        probeUzQuasiStatic_.col(i) *= invOmega;
-    }
 }
 
 void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSubsystem& forces,
@@ -108,14 +99,18 @@ void TrackSubgradeCoupling::initialize(SimTK::State& state) const {
 }
 
 void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
-    ContactEvaluation e;
-    force_->evaluate(state, e, true);
+    // The run loop checks, then samples, the same state: reuse check()'s evaluation.
+    if (lastSampleTime_ != state.getTime()) {
+        force_->evaluate(state, lastSample_, true);
+        lastSampleTime_ = state.getTime();
+    }
+    const ContactEvaluation& e = lastSample_;
     const auto& rm = *track_->reduced;
     const int nd = track_->dynamicCount;
-    const Eigen::VectorXd sigma = rm.probeStressZZRows.leftCols(nd) * e.qd +
-                                  probeStressQuasiStatic_ * e.generalizedQuasiStatic;
-    const Eigen::VectorXd uz = rm.probeDisplacementZRows.leftCols(nd) * e.qd +
-                               probeUzQuasiStatic_ * e.generalizedQuasiStatic;
+    const Eigen::VectorXd sigma =
+        rm.probeStressZZRows.leftCols(nd) * e.qd + rm.quasiStaticProbeStressZZ * e.railLoads;
+    const Eigen::VectorXd uz =
+        rm.probeDisplacementZRows.leftCols(nd) * e.qd + rm.quasiStaticProbeDisplacementZ * e.railLoads;
     const Eigen::VectorXd az = rm.probeDisplacementZRows.leftCols(nd) * e.ad;
     out.time = state.getTime();
     const size_t np = rm.probes.size();
@@ -139,8 +134,9 @@ void TrackSubgradeCoupling::check(const SimTK::State& state) const {
             throw NumericalError(msg.str());
         }
     }
-    ContactEvaluation e;
-    force_->evaluate(state, e);
+    force_->evaluate(state, lastSample_, true);
+    lastSampleTime_ = state.getTime();
+    const ContactEvaluation& e = lastSample_;
     std::vector<double>& lostSince = lostContactSince_;
     lostSince.resize(e.load.size(), -1.0);
     for (size_t j = 0; j < e.load.size(); ++j) {

@@ -40,10 +40,11 @@ private:
     const vehicles::TrainModel* train_ = nullptr;
     TrackSubgradeForce* force_ = nullptr; // owned by the Simbody force subsystem
     VerticalIrregularity irregularity_;
-    /// Probe rows for the quasi-static coordinates, pre-scaled by 1/ω (see coupled_track.h).
-    Eigen::MatrixXd probeStressQuasiStatic_, probeUzQuasiStatic_;
     /// Per wheel: the time its contact was lost (−1 while in contact); check() updates it.
     mutable std::vector<double> lostContactSince_;
+    /// The evaluation of the last check(), and its time (sample() reuses it).
+    mutable ContactEvaluation lastSample_;
+    mutable double lastSampleTime_ = -1.0;
 };
 
 } // namespace trackbed::track_subgrade

@@ -71,18 +71,20 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     }
 
     // 2. Quasi-static compliance among the wheels on the model: C_jl = s_j s_l hᵀ R h.
+    const track::ReducedModel& rm = *ct.reduced;
+    const Eigen::MatrixXd& R = rm.quasiStaticRailFlexibility;
     const int m = static_cast<int>(onModel.size());
     Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nw, nw);
     for (int aIdx = 0; aIdx < m; ++aIdx) {
         const int j = onModel[aIdx];
-        const int rj = ct.railOffset[wheels_[j].rail] + 2 * node[j];
+        const int rj = rm.railDofIndex(wheels_[j].rail, node[j], 0);
         for (int bIdx = aIdx; bIdx < m; ++bIdx) {
             const int l = onModel[bIdx];
-            const int rl = ct.railOffset[wheels_[l].rail] + 2 * node[l];
+            const int rl = rm.railDofIndex(wheels_[l].rail, node[l], 0);
             double c = 0.0;
             for (int p = 0; p < 4; ++p)
                 for (int q = 0; q < 4; ++q)
-                    c += weights[j][p] * weights[l][q] * ct.railNodeCompliance(rj + p, rl + q);
+                    c += weights[j][p] * weights[l][q] * R(rj + p, rl + q);
             c *= e.blend[j] * e.blend[l];
             C(j, l) = c;
             C(l, j) = c;
@@ -117,22 +119,19 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
 
     // 4. Generalized forces on the track: a downward force s_j P_j on rail at x_j.
     e.generalizedDynamic = Eigen::VectorXd::Zero(nd_);
-    const int nq = ct.reduced->size() - nd_;
-    e.generalizedQuasiStatic = Eigen::VectorXd::Zero(nq);
+    if (forOutput) e.railLoads = Eigen::VectorXd::Zero(rm.railDofCount());
     for (int j : onModel) {
         const double f = -e.blend[j] * P[j];
         if (f == 0.0) continue;
         const Eigen::MatrixXd& cols = ct.railNodeColsDynamic[wheels_[j].rail];
-        const Eigen::MatrixXd& colsQ = ct.railNodeColsQuasiStatic[wheels_[j].rail];
         for (int c = 0; c < 4; ++c) {
             const int r = 2 * node[j] + c;
             e.generalizedDynamic.noalias() += (f * weights[j][c]) * cols.col(r);
-            if (forOutput) e.generalizedQuasiStatic.noalias() += (f * weights[j][c]) * colsQ.col(r);
+            if (forOutput) e.railLoads[rm.railDofIndex(wheels_[j].rail, node[j], 0) + c] += f * weights[j][c];
         }
     }
 
     // 5. Accelerations of the dynamic coordinates: q̈ = g − D q̇ − Ω² q.
-    const auto& rm = *ct.reduced;
     if (ct.modalDamping) {
         e.ad = e.generalizedDynamic - ct.dampingDiagonal.cwiseProduct(e.vd) -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);

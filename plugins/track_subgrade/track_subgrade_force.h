@@ -35,7 +35,9 @@ struct WheelContact {
 struct ContactEvaluation {
     std::vector<double> x, blend, wheelZ, railZ, compression, load;
     Eigen::VectorXd generalizedDynamic;  ///< Φ_dᵀ F
-    Eigen::VectorXd generalizedQuasiStatic; ///< Λ_qs^{-1/2} Φ_qsᵀ F (scaled coordinates)
+    /// Rail-node loads (force on uz, moment on θy; railDofIndex order), only with forOutput:
+    /// the quasi-static probe response is quasiStaticProbe…(·) times this.
+    Eigen::VectorXd railLoads;
     Eigen::VectorXd qd, vd, ad;          ///< dynamic coordinates, rates, accelerations
     std::vector<double> eqAcceleration;
 };
