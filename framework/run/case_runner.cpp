@@ -15,6 +15,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace trackbed {
@@ -40,6 +43,20 @@ void updateMaxima(ProbeMaxima& m, const std::vector<double>& sigma, const std::v
         }
         m.uz[p] = std::max(m.uz[p], -uz[p]);
     }
+}
+
+// FNV-1a, 64 bit (Fowler–Noll–Vo, IETF draft-eastlake-fnv): a change detector, not security.
+std::string fileFingerprint(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "unreadable";
+    std::uint64_t h = 1469598103934665603ULL;
+    for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
+        h ^= static_cast<unsigned char>(*it);
+        h *= 1099511628211ULL;
+    }
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return text;
 }
 
 nlohmann::json summaryJson(const CaseSpec& spec, const std::vector<ProbeSpec>& probes,
@@ -138,6 +155,33 @@ std::vector<std::string> probeHeader(const std::vector<ProbeSpec>& probes) {
 }
 
 } // namespace
+
+std::string caseInputsJson(const CaseSpec& spec) {
+    nlohmann::json j;
+    j["vehicle"] = spec.vehicleFile;
+    j["vehicle_fnv"] = fileFingerprint(spec.vehicleFile);
+    j["track"] = spec.trackFile;
+    j["track_fnv"] = fileFingerprint(spec.trackFile);
+    j["cars"] = spec.cars;
+    j["speed_kmh"] = spec.speedKmh;
+    const auto& irr = spec.irregularity;
+    j["irregularity"] = irr.enabled
+                            ? nlohmann::json{{"fra_class", irr.fraClass}, {"sato_A", irr.satoA},
+                                             {"lambda_min_m", irr.lambdaMin},
+                                             {"lambda_max_m", irr.lambdaMax},
+                                             {"lambda_switch_m", irr.lambdaSwitch},
+                                             {"seed", irr.seed}}
+                            : nlohmann::json("none");
+    nlohmann::json probes = nlohmann::json::array();
+    for (const auto& p : spec.probes) probes.push_back({p.depth, p.lateral, p.x, p.label});
+    j["probes"] = probes;
+    j["output_rate_hz"] = spec.outputRateHz;
+    j["time_step_s"] = spec.timeStep;
+    j["modal_track_damping"] = spec.modalTrackDamping;
+    j["quasi_static"] = spec.quasiStatic;
+    j["version"] = TRACKBED_VERSION;
+    return j.dump();
+}
 
 CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& registry,
                    const ProgressCallback& progress) {
@@ -292,6 +336,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                                              wall, simulated, steps, method);
         summary["track_model"] = nlohmann::json::parse(coupling->modelSummaryJson());
         summary["front_axle_x0_m"] = x0;
+        summary["inputs"] = nlohmann::json::parse(caseInputsJson(spec));
         // Timings and the model's origin differ between runs: kept out of the summary proper.
         summary["track_model"].erase("origin");
         if (summary["track_model"].contains("track_contact_seconds")) {

@@ -33,6 +33,24 @@ std::string readFile(const std::string& path) {
     return s.str();
 }
 
+} // namespace
+
+std::string changedInput(const std::string& summaryText, const std::string& inputsText) {
+    const nlohmann::json now = nlohmann::json::parse(inputsText);
+    const nlohmann::json summary = nlohmann::json::parse(summaryText, nullptr, false);
+    if (summary.is_discarded() || !summary.is_object()) return "summary.json unreadable";
+    if (!summary.contains("inputs")) return "no inputs recorded";
+    const nlohmann::json& was = summary["inputs"];
+    for (auto it = now.begin(); it != now.end(); ++it) {
+        if (!was.contains(it.key())) return it.key() + " not recorded";
+        if (was[it.key()] != it.value())
+            return it.key() + " " + was[it.key()].dump() + " -> " + it.value().dump();
+    }
+    return "";
+}
+
+namespace {
+
 std::string formatDuration(double seconds) {
     char buf[32];
     if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
@@ -87,14 +105,25 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
     std::vector<CaseResult> results(cases.size());
     std::vector<size_t> todo;
     for (size_t i = 0; i < cases.size(); ++i) {
+        std::string changed;
         if (CaseOutput::isFinished(options.run.outDir, cases[i].id)) {
-            results[i].spec = cases[i];
-            results[i].ok = true;
-            results[i].folder = (fs::path(options.run.outDir) / cases[i].id).string();
-            results[i].summaryJson = readFile(results[i].folder + "/summary.json");
-        } else {
-            todo.push_back(i);
+            const std::string folder = (fs::path(options.run.outDir) / cases[i].id).string();
+            std::string text = readFile(folder + "/summary.json");
+            changed = changedInput(text, caseInputsJson(cases[i]));
+            if (changed.empty()) {
+                results[i].spec = cases[i];
+                results[i].ok = true;
+                results[i].folder = folder;
+                results[i].summaryJson = std::move(text);
+                continue;
+            }
+            // A finished case run with other inputs is not reused: it is run again.
+            if (!options.quiet) {
+                std::fprintf(stderr, "%s: finished earlier with other inputs (%s); running it again\n",
+                             cases[i].id.c_str(), changed.c_str());
+            }
         }
+        todo.push_back(i);
     }
     if (!options.quiet) {
         std::fprintf(stderr, "%zu cases, %zu finished earlier, %zu to run\n", cases.size(),

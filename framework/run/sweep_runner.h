@@ -17,6 +17,11 @@ struct SweepOptions {
     std::string scenarioName;
 };
 
+/// The first input that differs between a finished case's summary.json text and
+/// caseInputsJson() of the case as specified now, as "key old -> new"; "" when they agree.
+/// An unreadable summary, or one without recorded inputs, counts as differing.
+std::string changedInput(const std::string& summaryText, const std::string& inputsText);
+
 /// Returns the number of failed cases.
 int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
              Registry& registry);

@@ -1,2 +1,2 @@
-trackbed_add_gtest(test_framework_parameters LABEL unit SOURCES test_parameters.cpp test_case_output.cpp
+trackbed_add_gtest(test_framework_parameters LABEL unit SOURCES test_parameters.cpp test_case_output.cpp test_finished_case_inputs.cpp
   LIBRARIES trackbed_framework)
