@@ -1,10 +1,12 @@
-// trackbed bench coupled: the coupled-run benchmark of bench/README.md. Each prints
-// its figures and ends with one line holding a JSON object. (The reduction, track, contact
-// and vehicle benchmarks are the programs in bench/<name>/.)
+// trackbed bench coupled|study|scaling: the coupled-run benchmarks of bench/README.md (study
+// and scaling in bench_study.cpp, bench_scaling.cpp). Each prints its figures and ends with
+// one line holding a JSON object. (The reduction, track, contact and vehicle benchmarks are
+// the programs in bench/<name>/.)
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
 #include "framework/api/track_coupling.h"
+#include "framework/cli/bench_support.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/plugin/search_paths.h"
 #include "framework/run/case_runner.h"
@@ -17,7 +19,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sys/resource.h>
 
 namespace fs = std::filesystem;
 
@@ -25,24 +26,12 @@ namespace trackbed::cli {
 
 namespace {
 
-double peakRssGiB() {
-    struct rusage u {};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_maxrss / (1024.0 * 1024.0); // ru_maxrss is in KiB on Linux
-}
-
-std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
-                     const std::string& name) {
-    if (fs::exists(name)) return name;
-    for (const auto& f : findFiles(path, suffix))
-        if (f.name == name && !f.shadowed) return f.path;
-    throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
-                     "an existing file or a " + suffix + " name on the search path");
-}
+using bench::findData;
+using bench::peakRssGiB;
 
 struct CoupledOptions {
     int cars = 8;
-    double speedKmh = 100, axleLoad = 30, timeStep = 1e-4;
+    double speedKmh = 100, axleLoad = 30, timeStep = 0; // 0: the run loop's default step
     std::string track = "heavy-haul", damping = "full", cache = "bench-cache";
     bool irregularity = true;
 };
@@ -86,7 +75,7 @@ void runCoupled(const CoupledOptions& o) {
     j["cars"] = o.cars;
     j["speed_kmh"] = o.speedKmh;
     j["axle_load_t"] = o.axleLoad;
-    j["time_step_s"] = o.timeStep;
+    j["time_step_s"] = s.value("time_step_s", o.timeStep);
     j["track_damping"] = o.damping;
     j["wall_s"] = s["wall_time_s"];
     j["simulated_s"] = s["simulated_time_s"];
@@ -101,7 +90,7 @@ void runCoupled(const CoupledOptions& o) {
     j["dynamic_coordinates"] = s["track_model"]["dynamic_coordinates"];
     j["peak_rss_GiB"] = peakRssGiB();
     std::printf("coupled: %d cars, %.0f km/h, %.0f t, dt %.2g s, %s damping\n", o.cars, o.speedKmh,
-                o.axleLoad, o.timeStep, o.damping.c_str());
+                o.axleLoad, j["time_step_s"].get<double>(), o.damping.c_str());
     std::printf("  wall %.1f s for %.2f s simulated (ratio %.1f), %ld steps, peak RSS %.2f GiB\n",
                 j["wall_s"].get<double>(), j["simulated_s"].get<double>(),
                 j["wall_per_simulated"].get<double>(), j["steps"].get<long>(), peakRssGiB());
@@ -119,12 +108,14 @@ void addBenchCommand(CLI::App& app) {
     coupled->add_option("--cars", o->cars, "cars")->check(CLI::Range(1, 20));
     coupled->add_option("--speed", o->speedKmh, "km/h")->check(CLI::Range(1.0, 120.0));
     coupled->add_option("--axle-load", o->axleLoad, "t (selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
-    coupled->add_option("--time-step", o->timeStep, "s")->check(CLI::Range(1e-6, 1e-2));
+    coupled->add_option("--time-step", o->timeStep, "s (0: the run loop's default)")->check(CLI::Range(0.0, 1e-2));
     coupled->add_option("--track", o->track, "track description");
     coupled->add_option("--track-damping", o->damping, "full|modal")->check(CLI::IsMember({"full", "modal"}));
     coupled->add_option("--cache", o->cache, "reduced-model cache folder");
     coupled->add_flag("!--smooth", o->irregularity, "no irregularity");
     coupled->callback([o] { runCoupled(*o); });
+    bench::addStudyBench(*bench);
+    bench::addScalingBench(*bench);
 }
 
 } // namespace trackbed::cli

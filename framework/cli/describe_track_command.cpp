@@ -1,8 +1,13 @@
 // `trackbed describe track FILE [--json]`: the layers of a track description, and the size
 // and quality of its mesh: nodes, elements, free DOFs, worst scaled Jacobian and aspect
-// ratio. reduced_dof is null here: the reduced size is known only once a reduction is built.
+// ratio. With --reduce the reduced model is loaded from the cache (or built, minutes, and
+// cached) through the track coupling plugin, as a run would, and its size is reported;
+// otherwise reduced_dof is null (the size is known only once a reduction exists).
 #include "framework/cli/commands.h"
 
+#include "common/input_error.h"
+#include "framework/api/track_coupling.h"
+#include "framework/plugin/plugin_host.h"
 #include "track/assembly.h"
 #include "track/embankment_mesher.h"
 #include "track/track_description.h"
@@ -17,7 +22,39 @@
 namespace trackbed::cli {
 
 namespace {
-void runDescribe(const std::string& file, bool json) {
+
+struct DescribeTrackOptions {
+    std::string file;
+    bool json = false;
+    bool reduce = false;
+    std::string cache = "trackbed-out/cache";
+    std::vector<double> probeDepths;
+};
+
+// The reduced model's sizes, as the coupled run gets them (same plugin, cache and settings).
+nlohmann::json reducedSizes(const DescribeTrackOptions& o) {
+    PluginHost& host = PluginHost::instance();
+    host.loadAll();
+    CouplingSetup setup;
+    setup.trackFile = o.file;
+    setup.cacheDir = o.cache;
+    // The order of heavy-haul-study's probes (all centreline, then all under the left rail),
+    // so that the same depths find the same cached model.
+    for (double d : o.probeDepths) setup.probes.push_back({d, 0.0, -1.0, "centreline"});
+    for (double d : o.probeDepths) setup.probes.push_back({d, 0.75, -1.0, "under left rail"});
+    auto coupling = host.registry().makeTrackCoupling("track_subgrade");
+    coupling->prepare(setup);
+    const auto s = nlohmann::json::parse(coupling->modelSummaryJson());
+    return {{"reduced_dof", s["reduced_size"]},
+            {"dynamic_coordinates", s["dynamic_coordinates"]},
+            {"max_dynamic_frequency_Hz", s["max_dynamic_frequency_Hz"]},
+            {"hash", coupling->trackModelHash()},
+            {"origin", s["origin"]}};
+}
+
+void runDescribe(const DescribeTrackOptions& o) {
+    const std::string& file = o.file;
+    const bool json = o.json;
     using namespace trackbed::track;
     const TrackDescription track = readTrackDescription(file);
     const TrackMesh mesh = buildTrackMesh(track);
@@ -66,6 +103,11 @@ void runDescribe(const std::string& file, bool json) {
         {"absorbing_cut_faces", track.boundaries.absorbingCutFaces},
         {"base_nodes_fixed", mesh.baseNodes.size()},
         {"cut_face_nodes", mesh.cutFaceNodes.size()}};
+    if (o.reduce) {
+        const nlohmann::json r = reducedSizes(o);
+        out["reduced_dof"] = r["reduced_dof"];
+        out["reduced_model"] = r;
+    }
     if (json) {
         std::printf("%s\n", out.dump(2).c_str());
         return;
@@ -84,8 +126,17 @@ void runDescribe(const std::string& file, bool json) {
     std::printf("nodes %zu, hexahedra %zu (sleepers %zu), rail beams %zu, fasteners %zu\n",
                 mesh.nodes.size(), mesh.hexahedra.size(),
                 out["element_counts"]["sleeper_hexahedra"].get<size_t>(), beams, mesh.fasteners.size());
-    std::printf("free DOF %d (base fixed: %zu nodes); reduced DOF: not built\n", dofs.count,
-                mesh.baseNodes.size());
+    if (o.reduce) {
+        const auto& r = out["reduced_model"];
+        std::printf("free DOF %d (base fixed: %zu nodes); reduced DOF %ld (%ld dynamic, up to "
+                    "%.0f Hz; %s)\n",
+                    dofs.count, mesh.baseNodes.size(), r["reduced_dof"].get<long>(),
+                    r["dynamic_coordinates"].get<long>(), r["max_dynamic_frequency_Hz"].get<double>(),
+                    r["origin"].get<std::string>().c_str());
+    } else {
+        std::printf("free DOF %d (base fixed: %zu nodes); reduced DOF: not built (--reduce)\n",
+                    dofs.count, mesh.baseNodes.size());
+    }
     std::printf("mesh quality: min scaled Jacobian %.3f, max aspect ratio %.1f\n",
                 mesh.minScaledJacobian, mesh.maxAspectRatio);
     std::printf("Rayleigh damping alpha %.4g 1/s, beta %.4g s; absorbing cut faces %s\n",
@@ -95,12 +146,17 @@ void runDescribe(const std::string& file, bool json) {
 } // namespace
 
 void addDescribeTrackCommand(CLI::App& describe) {
-    auto file = std::make_shared<std::string>();
-    auto json = std::make_shared<bool>(false);
+    auto o = std::make_shared<DescribeTrackOptions>();
     CLI::App* cmd = describe.add_subcommand("track", "Layers, mesh size and quality of a track");
-    cmd->add_option("file", *file, "track description (.toml)")->required();
-    cmd->add_flag("--json", *json, "print JSON");
-    cmd->callback([file, json] { runDescribe(*file, *json); });
+    cmd->add_option("file", o->file, "track description (.toml)")->required();
+    cmd->add_flag("--json", o->json, "print JSON");
+    cmd->add_flag("--reduce", o->reduce,
+                  "load the reduced model from the cache, or build it (minutes) and cache it");
+    cmd->add_option("--cache", o->cache, "reduced-model cache folder (default trackbed-out/cache)");
+    cmd->add_option("--probes", o->probeDepths,
+                    "probe depths (m) under the centreline and the left rail, as a run's probes")
+        ->delimiter(',');
+    cmd->callback([o] { runDescribe(*o); });
 }
 
 } // namespace trackbed::cli

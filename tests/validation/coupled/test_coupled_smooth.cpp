@@ -139,3 +139,29 @@ TEST(CoupledSmooth, ShortcutEqualsFullOrderStatics) {
         EXPECT_NEAR(sigma[p], -s[p], 1e-6 * std::abs(s[0])) << "probe " << p;
     }
 }
+
+// `trackbed describe track --reduce` reports the reduced model a run uses: the same size as a
+// run's summary on the same track and probes (both go through the plugin and the cache),
+// smaller than the full model, and the second call loads it from the cache.
+TEST(CoupledSmooth, DescribeTrackReportsTheReducedModelOfARun) {
+    const std::string run = workDir("describe_run", false);
+    ASSERT_EQ(runStudy(run, {"cars=1", "axle_loads=30", "speeds=5", "irregularity=false"}), 0);
+    const auto summary = readJson(run + "/30t_5kmh/summary.json");
+    std::string depths;
+    for (const auto& p : summary.at("probes"))
+        if (p.at("lateral_m").get<double>() == 0.0)
+            depths += (depths.empty() ? "" : ",") + std::to_string(p.at("depth_m").get<double>());
+    const std::string out = workDir("describe", true);
+    const std::string cmd = "'" + std::string(TRACKBED_BIN) + "' describe track '" + kSmallTrack +
+                            "' --reduce --json --cache '" + workDir("cache", false) + "' --probes " +
+                            depths + " > '" + out + "/describe.json'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    ASSERT_EQ(std::system((cmd + "2").c_str()), 0);
+    const auto d = readJson(out + "/describe.json");
+    const auto d2 = readJson(out + "/describe.json2");
+    ASSERT_TRUE(d.at("reduced_dof").is_number_integer());
+    EXPECT_EQ(d.at("reduced_dof").get<long>(), summary.at("track_model").at("reduced_size").get<long>());
+    EXPECT_EQ(d.at("reduced_model").at("hash"), summary.at("track_model_hash"));
+    EXPECT_LT(d.at("reduced_dof").get<long>(), d.at("dof").get<long>());
+    EXPECT_EQ(d2.at("reduced_model").at("origin").get<std::string>(), "cache hit");
+}

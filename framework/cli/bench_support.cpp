@@ -1,0 +1,55 @@
+#include "framework/cli/bench_support.h"
+
+#include "common/input_error.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <filesystem>
+#include <sys/resource.h>
+
+namespace fs = std::filesystem;
+
+namespace trackbed::cli::bench {
+
+double peakRssGiB() {
+    struct rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / (1024.0 * 1024.0);
+}
+
+std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
+                     const std::string& name) {
+    if (fs::exists(name)) return name;
+    for (const auto& f : findFiles(path, suffix))
+        if (f.name == name && !f.shadowed) return f.path;
+    throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
+                     "an existing file or a " + suffix + " name on the search path");
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double fittedExponent(const std::vector<double>& x, const std::vector<double>& y) {
+    assert(x.size() == y.size() && x.size() >= 2);
+    double mx = 0, my = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+        mx += std::log(x[i]);
+        my += std::log(y[i]);
+    }
+    mx /= x.size();
+    my /= y.size();
+    double sxy = 0, sxx = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+        const double dx = std::log(x[i]) - mx;
+        sxy += dx * (std::log(y[i]) - my);
+        sxx += dx * dx;
+    }
+    return sxy / sxx;
+}
+
+} // namespace trackbed::cli::bench

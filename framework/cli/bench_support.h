@@ -1,0 +1,33 @@
+// Shared pieces of the `trackbed bench` subcommands (bench/README.md): finding data files,
+// peak memory, medians and fitted exponents. Each benchmark ends its output with one line
+// holding a JSON object of its figures.
+#pragma once
+
+#include "framework/plugin/search_paths.h"
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace trackbed::cli::bench {
+
+/// Peak resident set of this process (GiB), from getrusage (ru_maxrss, KiB on Linux).
+double peakRssGiB();
+
+/// `name` if it is an existing file, else the unshadowed file `name` + `suffix` on `path`.
+/// Throws InputError naming the benchmark option otherwise.
+std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
+                     const std::string& name);
+
+double median(std::vector<double> values);
+
+/// Least-squares slope of log(y) against log(x): the exponent p of y ≈ c·x^p.
+double fittedExponent(const std::vector<double>& x, const std::vector<double>& y);
+
+void addStudyBench(CLI::App& bench);   // bench_study.cpp
+void addScalingBench(CLI::App& bench); // bench_scaling.cpp
+
+} // namespace trackbed::cli::bench
