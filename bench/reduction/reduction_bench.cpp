@@ -1,5 +1,5 @@
 // Reduction benchmark (not a test). Run:
-//   bench_reduction [TRACK.toml] [--newmark-seconds S] [--cache-dir DIR]
+//   bench_reduction [TRACK.toml] [--newmark-seconds S] [--newmark-entry] [--cache-dir DIR]
 // For the track (default tracks/heavy-haul.toml): DOF, mesh + assembly time, reduction
 // build time, cached save/load time, peak memory, time per reduced-model derivative
 // evaluation with 64 wheel loads, and (if S > 0) full-order versus reduced Newmark over S
@@ -41,12 +41,14 @@ int main(int argc, char** argv) {
     std::string cacheDir = "/tmp";
     double newmarkSeconds = 0.0;
     double newmarkStep = 2.5e-4;
+    bool newmarkEntry = false;
     ReductionSettings settings;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool more = i + 1 < argc;
         if (a == "--newmark-seconds" && more) newmarkSeconds = std::atof(argv[++i]);
         else if (a == "--newmark-step" && more) newmarkStep = std::atof(argv[++i]);
+        else if (a == "--newmark-entry") newmarkEntry = true;
         else if (a == "--cache-dir" && more) cacheDir = argv[++i];
         else if (a == "--blocks" && more) settings.krylovBlocks = std::atoi(argv[++i]);
         else if (a == "--block-size" && more) settings.krylovBlockSize = std::atoi(argv[++i]);
@@ -154,8 +156,14 @@ int main(int argc, char** argv) {
         loads.axleOffsets = {0.0, -1.83, -4.03, -5.86};
         loads.wheelLoad = 1.5e5;
         loads.speed = 100.0 / 3.6;
-        // The bogie pair's centre passes mid-length at half the run.
+        // Default: the bogie pair's centre passes mid-length at half the run (the loads start
+        // on the rails, at full value, at t = 0). --newmark-entry: the pair enters at the
+        // model's start face with the coupled run's 3 m load ramp, from an unloaded track.
         loads.leadPositionAtStart = mid - 0.5 * loads.speed * newmarkSeconds + 2.93;
+        if (newmarkEntry) {
+            loads.leadPositionAtStart = 0.0;
+            loads.rampLength = 3.0;
+        }
         NewmarkSettings ns;
         ns.timeStep = newmarkStep;
         ns.duration = newmarkSeconds;
