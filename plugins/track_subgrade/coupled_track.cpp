@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
 
 namespace trackbed::track_subgrade {
 
@@ -27,6 +28,14 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
     ct.omegaSquaredDynamic = rm.omegaSquared.head(nd);
     ct.dampingDiagonal = rm.damping.diagonal();
     ct.modalDamping = modalDamping || rm.dampingIsDiagonal;
+    if (!ct.modalDamping) {
+        const Eigen::MatrixXd D = rm.damping.topLeftCorner(nd, nd);
+        // Rayleigh damping and dashpots project to a symmetric matrix; the product below
+        // reads only the lower triangle, so anything else is an error of the reduction.
+        if ((D - D.transpose()).norm() > 1e-12 * D.norm())
+            throw std::runtime_error("reduced track damping is not symmetric");
+        ct.dampingLowerSingle = D.triangularView<Eigen::Lower>().toDenseMatrix().cast<float>();
+    }
 
     for (int r = 0; r < 2; ++r) {
         const auto& rail = rm.rails[r];

@@ -39,6 +39,12 @@ struct CoupledTrack {
     /// quasiStaticRailFlexibility (m/N), indexed by railDofIndex().
     Eigen::VectorXd omegaSquaredDynamic;
     Eigen::VectorXd dampingDiagonal; ///< used when the reduced damping is diagonal
+    /// The dynamic block of the reduced damping (1/s), symmetric, in single precision, lower
+    /// triangle used: the product D·q̇ is memory-bound (nd² doubles ≈ 5.6 MB for nd = 839),
+    /// and a float lower triangle reads a quarter of that. Its relative error in D·q̇ is
+    /// ~1e-7 (float rounding over nd terms), far below the model's own errors; measured effect
+    /// on probe maxima in docs/coupling.md. Empty when the damping is used as modal.
+    Eigen::MatrixXf dampingLowerSingle;
     EquivalentTrack equivalent;
     double sectionStart = 0.0, sectionEnd = 0.0, blendLength = 3.0;
 

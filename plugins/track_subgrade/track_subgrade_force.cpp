@@ -2,6 +2,8 @@
 
 #include "common/input_error.h"
 
+#include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -26,14 +28,13 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
                                   bool forOutput) const {
     const CoupledTrack& ct = *track_;
     const int nw = wheelCount();
-    const SimTK::Vector& z = state.getZ(subsystem_);
-    const int z0 = zStart_;
-    e.qd.resize(nd_);
-    e.vd.resize(nd_);
-    for (int i = 0; i < nd_; ++i) {
-        e.qd[i] = z[z0 + i];
-        e.vd[i] = z[z0 + nd_ + i];
-    }
+    // The Z of this force, read through a pointer (element access of a SimTK::Vector goes
+    // through a non-inline helper per element).
+    const SimTK::Vector& zAll = state.getZ(subsystem_);
+    assert(zAll.hasContiguousData());
+    const double* z = zAll.getContiguousScalarData() + zStart_;
+    e.qd = Eigen::Map<const Eigen::VectorXd>(z, nd_);
+    e.vd = Eigen::Map<const Eigen::VectorXd>(z + nd_, nd_);
     e.x.assign(nw, 0.0);
     e.blend.assign(nw, 0.0);
     e.wheelZ.assign(nw, 0.0);
@@ -42,10 +43,12 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     e.load.assign(nw, 0.0);
 
     // 1. Contact points, blending weights, free compression (quasi-static track undeflected).
-    std::vector<int> onModel;
-    std::vector<std::array<double, 4>> weights(nw);
-    std::vector<int> node(nw, -1);
-    Eigen::VectorXd a(nw), G(nw);
+    std::vector<int>& onModel = e.onModel;
+    onModel.clear();
+    e.weights.resize(nw);
+    e.node.assign(nw, -1);
+    std::vector<int>& node = e.node;
+    std::vector<double> a(nw); // free compression of every wheel (m)
     for (int j = 0; j < nw; ++j) {
         const WheelContact& w = wheels_[j];
         const SimTK::Vec3 p = w.body.findStationLocationInGround(state, w.station);
@@ -53,28 +56,31 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         e.wheelZ[j] = p[2];
         const double s = ct.blendWeight(p[0]);
         e.blend[j] = s;
-        const double weq = z[z0 + 2 * nd_ + j];
+        const double weq = z[2 * nd_ + j];
         double railDynamic = 0.0;
         if (s > 0.0) {
-            node[j] = ct.hermite(w.rail, p[0], weights[j].data());
+            node[j] = ct.hermite(w.rail, p[0], e.weights[j].data());
             const Eigen::MatrixXd& cols = ct.railNodeColsDynamic[w.rail];
             for (int c = 0; c < 4; ++c) {
                 const int r = 2 * node[j] + c; // (uz_k, θy_k, uz_k+1, θy_k+1)
-                railDynamic += weights[j][c] * cols.col(r).dot(e.qd);
+                railDynamic += e.weights[j][c] * cols.col(r).dot(e.qd);
             }
             onModel.push_back(j);
         }
         const double irr = irregularity_ ? irregularity_(w.rail, p[0]) : 0.0;
         e.railZ[j] = s * railDynamic + (1.0 - s) * weq + irr;
         a[j] = e.railZ[j] - p[2];
-        G[j] = w.contactConstant;
     }
 
-    // 2. Quasi-static compliance among the wheels on the model: C_jl = s_j s_l hᵀ R h.
+    // 2. Quasi-static compliance among the wheels on the model: C_jl = s_j s_l hᵀ R h. Wheels
+    // off the model do not deflect the quasi-static track (their rows of C are zero), so their
+    // loads are Hertz of their free compression and only the m wheels on it are solved
+    // together.
     const track::ReducedModel& rm = *ct.reduced;
     const Eigen::MatrixXd& R = rm.quasiStaticRailFlexibility;
     const int m = static_cast<int>(onModel.size());
-    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nw, nw);
+    Eigen::MatrixXd& C = e.compliance;
+    C.resize(m, m);
     for (int aIdx = 0; aIdx < m; ++aIdx) {
         const int j = onModel[aIdx];
         const int rj = rm.railDofIndex(wheels_[j].rail, node[j], 0);
@@ -84,37 +90,60 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
             double c = 0.0;
             for (int p = 0; p < 4; ++p)
                 for (int q = 0; q < 4; ++q)
-                    c += weights[j][p] * weights[l][q] * R(rj + p, rl + q);
+                    c += e.weights[j][p] * e.weights[l][q] * R(rj + p, rl + q);
             c *= e.blend[j] * e.blend[l];
-            C(j, l) = c;
-            C(l, j) = c;
+            C(aIdx, bIdx) = c;
+            C(bIdx, aIdx) = c;
         }
     }
 
-    // 3. Loads of all wheels together (loss of contact included).
+    // 3. Loads: the wheels on the model together (loss of contact included), the others alone.
     if (warmLoads_.size() != nw) {
         warmLoads_.resize(nw);
         for (int j = 0; j < nw; ++j) warmLoads_[j] = wheels_[j].staticLoad;
     }
-    Eigen::VectorXd P = warmLoads_;
-    try {
-        solver_.solve(a, C, G, P, 1e-6 * (1.0 + P.maxCoeff()));
-    } catch (const NumericalError& err) {
-        int worst = 0;
-        for (int j = 0; j < nw; ++j)
-            if (std::abs(a[j]) > std::abs(a[worst])) worst = j;
-        std::ostringstream msg;
-        msg << err.what() << " at t = " << state.getTime() << " s, wheel " << worst / 2 + 1
-            << (worst % 2 ? " right" : " left") << ", x = " << e.x[worst]
-            << " m (compression " << a[worst] * 1e3 << " mm; is the time step too large?)";
-        throw NumericalError(msg.str());
+    std::vector<double> P(nw);
+    for (int j = 0; j < nw; ++j) {
+        // Hertz (Zhai 2020): P = (δ/G)^{3/2} for δ > 0, else 0 (loss of contact).
+        P[j] = a[j] > 0.0 ? std::pow(a[j] / wheels_[j].contactConstant, 1.5) : 0.0;
     }
-    warmLoads_ = P;
-    const Eigen::VectorXd deflection = C * P;
+    if (m > 0) {
+        e.freeCompression.resize(m);
+        e.contactConstant.resize(m);
+        e.coupledLoads.resize(m);
+        double maxLoad = 0.0;
+        for (int k = 0; k < m; ++k) {
+            const int j = onModel[k];
+            e.freeCompression[k] = a[j];
+            e.contactConstant[k] = wheels_[j].contactConstant;
+            e.coupledLoads[k] = warmLoads_[j];
+            maxLoad = std::max(maxLoad, warmLoads_[j]);
+        }
+        try {
+            solver_.solve(e.freeCompression, C, e.contactConstant, e.coupledLoads,
+                          1e-6 * (1.0 + maxLoad));
+        } catch (const NumericalError& err) {
+            int worst = onModel[0];
+            for (int j : onModel)
+                if (std::abs(a[j]) > std::abs(a[worst])) worst = j;
+            std::ostringstream msg;
+            msg << err.what() << " at t = " << state.getTime() << " s, wheel " << worst / 2 + 1
+                << (worst % 2 ? " right" : " left") << ", x = " << e.x[worst]
+                << " m (compression " << a[worst] * 1e3 << " mm; is the time step too large?)";
+            throw NumericalError(msg.str());
+        }
+        e.coupledDeflection.noalias() = C * e.coupledLoads;
+        for (int k = 0; k < m; ++k) P[onModel[k]] = e.coupledLoads[k];
+    }
+    for (int j = 0; j < nw; ++j) warmLoads_[j] = P[j];
     for (int j = 0; j < nw; ++j) {
         e.load[j] = P[j];
-        e.compression[j] = a[j] - deflection[j];
-        e.railZ[j] -= deflection[j];
+        e.compression[j] = a[j];
+    }
+    for (int k = 0; k < m; ++k) {
+        const int j = onModel[k];
+        e.compression[j] = a[j] - e.coupledDeflection[k];
+        e.railZ[j] -= e.coupledDeflection[k];
     }
 
     // 4. Generalized forces on the track: a downward force s_j P_j on rail at x_j.
@@ -126,8 +155,8 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         const Eigen::MatrixXd& cols = ct.railNodeColsDynamic[wheels_[j].rail];
         for (int c = 0; c < 4; ++c) {
             const int r = 2 * node[j] + c;
-            e.generalizedDynamic.noalias() += (f * weights[j][c]) * cols.col(r);
-            if (forOutput) e.railLoads[rm.railDofIndex(wheels_[j].rail, node[j], 0) + c] += f * weights[j][c];
+            e.generalizedDynamic.noalias() += (f * e.weights[j][c]) * cols.col(r);
+            if (forOutput) e.railLoads[rm.railDofIndex(wheels_[j].rail, node[j], 0) + c] += f * e.weights[j][c];
         }
     }
 
@@ -136,14 +165,18 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         e.ad = e.generalizedDynamic - ct.dampingDiagonal.cwiseProduct(e.vd) -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     } else {
-        e.ad = e.generalizedDynamic - rm.damping * e.vd - ct.omegaSquaredDynamic.cwiseProduct(e.qd);
+        e.vdSingle = e.vd.cast<float>();
+        e.dampingForceSingle.resize(nd_);
+        e.dampingForceSingle.noalias() = ct.dampingLowerSingle.selfadjointView<Eigen::Lower>() * e.vdSingle;
+        e.ad = e.generalizedDynamic - e.dampingForceSingle.cast<double>() -
+               ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     }
     // Equivalent track: m ẅ + c ẇ + k w = −(1 − s) P.
     e.eqAcceleration.assign(nw, 0.0);
     const EquivalentTrack& eq = ct.equivalent;
     for (int j = 0; j < nw; ++j) {
-        const double w = z[z0 + 2 * nd_ + j];
-        const double v = z[z0 + 2 * nd_ + nw + j];
+        const double w = z[2 * nd_ + j];
+        const double v = z[2 * nd_ + nw + j];
         e.eqAcceleration[j] =
             (-(1.0 - e.blend[j]) * P[j] - eq.damping * v - eq.stiffness * w) / eq.mass;
     }
@@ -178,16 +211,15 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
             w.body.applyBodyTorque(state, c.moment[s], bodyForces);
         }
     }
-    SimTK::Vector& zdot = state.updZDot(subsystem_);
-    const int z0 = zStart_;
-    const SimTK::Vector& z = state.getZ(subsystem_);
-    for (int i = 0; i < nd_; ++i) {
-        zdot[z0 + i] = e.vd[i];
-        zdot[z0 + nd_ + i] = e.ad[i];
-    }
+    SimTK::Vector& zdotAll = state.updZDot(subsystem_);
+    assert(zdotAll.hasContiguousData());
+    double* zdot = zdotAll.updContiguousScalarData() + zStart_;
+    const double* z = state.getZ(subsystem_).getContiguousScalarData() + zStart_;
+    Eigen::Map<Eigen::VectorXd>(zdot, nd_) = e.vd;
+    Eigen::Map<Eigen::VectorXd>(zdot + nd_, nd_) = e.ad;
     for (int j = 0; j < nw; ++j) {
-        zdot[z0 + 2 * nd_ + j] = z[z0 + 2 * nd_ + nw + j];
-        zdot[z0 + 2 * nd_ + nw + j] = e.eqAcceleration[j];
+        zdot[2 * nd_ + j] = z[2 * nd_ + nw + j];
+        zdot[2 * nd_ + nw + j] = e.eqAcceleration[j];
     }
     calcForceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++calcForceCalls_;

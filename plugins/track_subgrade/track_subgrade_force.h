@@ -17,6 +17,7 @@
 
 #include <Simbody.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -39,7 +40,13 @@ struct ContactEvaluation {
     /// the quasi-static probe response is quasiStaticProbe…(·) times this.
     Eigen::VectorXd railLoads;
     Eigen::VectorXd qd, vd, ad;          ///< dynamic coordinates, rates, accelerations
+    Eigen::VectorXf vdSingle, dampingForceSingle; ///< q̇ and D·q̇ in single precision
     std::vector<double> eqAcceleration;
+    // Work space of evaluate(), kept here so that an evaluation allocates nothing once sized.
+    std::vector<int> onModel, node;
+    std::vector<std::array<double, 4>> weights;
+    Eigen::VectorXd freeCompression, contactConstant, coupledLoads, coupledDeflection;
+    Eigen::MatrixXd compliance;  ///< among the wheels on the model only (m × m)
 };
 
 class TrackSubgradeForce : public SimTK::Force::Custom::Implementation {
