@@ -21,7 +21,9 @@ struct ProbeSpec {
 struct IrregularitySettings {
     bool enabled = false;
     int fraClass = 6;
-    double satoA = 4.15e-8;        ///< m²·rad/m (Sato spectrum coefficient)
+    /// m²·rad/m (Sato spectrum coefficient): the upper end of the published range, as the
+    /// heavy-haul study's default (scenarios/heavy-haul-study, docs/results-30t.md).
+    double satoA = 5e-7;
     double lambdaMin = 0.1;        ///< m
     double lambdaMax = 50.0;       ///< m
     double lambdaSwitch = 1.0;     ///< m: FRA above, Sato below
