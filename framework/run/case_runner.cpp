@@ -4,6 +4,7 @@
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/registry.h"
 #include "framework/run/case_output.h"
+#include "track/newmark.h"
 #include "vehicles/consist.h"
 #include "vehicles/static_loads.h"
 #include "vehicles/train_model.h"
@@ -28,7 +29,14 @@ constexpr double kmhToMs = 1.0 / 3.6;
 
 struct ProbeMaxima {
     std::vector<double> sigma, sigmaTime, az, azTime, uz;
+    /// Maxima of |az| after a zero-phase 100 Hz low-pass (empty for quasi-static runs).
+    std::vector<double> azLowPass;
 };
+
+// The band in which the reduced model's accelerations are verified against full order
+// (issue bound: 0–100 Hz, docs/reduction.md) and which the depth mesh resolves; reported
+// beside the unfiltered maxima.
+constexpr double kAccelerationLowPassHz = 100.0;
 
 void updateMaxima(ProbeMaxima& m, const std::vector<double>& sigma, const std::vector<double>& az,
                   const std::vector<double>& uz, double t) {
@@ -93,6 +101,7 @@ nlohmann::json summaryJson(const CaseSpec& spec, const std::vector<ProbeSpec>& p
         e["max_sigma_zz_kPa"] = m.sigma[p] / 1e3;
         e["time_of_max_sigma_s"] = m.sigmaTime[p];
         e["max_az_m_s2"] = m.az[p];
+        if (!m.azLowPass.empty()) e["max_az_100Hz_m_s2"] = m.azLowPass[p];
         e["time_of_max_az_s"] = m.azTime[p];
         e["max_settlement_mm"] = m.uz[p] * 1e3;
         list.push_back(e);
@@ -305,6 +314,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             const double outDt = 1.0 / spec.outputRateHz;
             const long samples = static_cast<long>(std::ceil(duration / outDt));
             CouplingSample sample;
+            Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(probes.size()));
             for (long k = 1; k <= samples; ++k) {
                 const double t = std::min(k * outDt, duration);
                 integ.stepTo(t);
@@ -312,6 +322,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                 coupling->check(s);
                 coupling->sample(s, sample);
                 updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
+                for (size_t p = 0; p < probes.size(); ++p) azHistory(k - 1, p) = sample.probeAz[p];
                 std::vector<double> row{t};
                 for (size_t p = 0; p < probes.size(); ++p) {
                     row.push_back(sample.probeSigmaZZ[p] / 1e3);
@@ -326,6 +337,14 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             }
             simulated = duration;
             steps = integ.getNumStepsTaken();
+            // The filter needs the cut-off well below the output Nyquist frequency.
+            if (spec.outputRateHz >= 4 * kAccelerationLowPassHz && samples > 8) {
+                const Eigen::MatrixXd filtered =
+                    track::lowPassZeroPhase(azHistory, outDt, kAccelerationLowPassHz);
+                maxima.azLowPass.resize(probes.size());
+                for (size_t p = 0; p < probes.size(); ++p)
+                    maxima.azLowPass[p] = filtered.col(p).cwiseAbs().maxCoeff();
+            }
             wheelCsv.close();
         }
 

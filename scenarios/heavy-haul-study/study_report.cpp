@@ -22,6 +22,7 @@ namespace {
 // Mean over seeds of the maxima of one (axle load, speed) at one probe.
 struct Cell {
     double sigmaKPa = 0.0, azMs2 = 0.0;
+    double azLowPassMs2 = 0.0; ///< after the run loop's zero-phase 100 Hz low-pass
     int count = 0;
 };
 // key: (axle load, speed, lateral, depth)
@@ -49,12 +50,14 @@ Collected collect(const std::vector<CaseResult>& results) {
             Cell& cell = c.cells[Key{load, speed, lat, p.at("depth_m").get<double>()}];
             cell.sigmaKPa += p.at("max_sigma_zz_kPa").get<double>();
             cell.azMs2 += p.at("max_az_m_s2").get<double>();
+            cell.azLowPassMs2 += p.value("max_az_100Hz_m_s2", 0.0);
             ++cell.count;
         }
     }
     for (auto& kv : c.cells) {
         kv.second.sigmaKPa /= kv.second.count;
         kv.second.azMs2 /= kv.second.count;
+        kv.second.azLowPassMs2 /= kv.second.count;
     }
     return c;
 }
@@ -161,6 +164,7 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
         for (double load : c.loads) {
             t.header.push_back(num(load) + "t_stress_kPa");
             t.header.push_back(num(load) + "t_acceleration_m_s2");
+            t.header.push_back(num(load) + "t_acceleration_100Hz_m_s2");
         }
         for (double d : depths) {
             std::vector<std::string> row{num(d, 3)};
@@ -168,6 +172,7 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
                 const Cell* cell = find(c, load, fastest, lat, d);
                 row.push_back(cell ? num(cell->sigmaKPa) : "");
                 row.push_back(cell ? num(cell->azMs2) : "");
+                row.push_back(cell ? num(cell->azLowPassMs2) : "");
             }
             t.rows.push_back(row);
         }
