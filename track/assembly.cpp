@@ -271,6 +271,7 @@ FullModel assembleFullModel(const TrackMesh& mesh, const TrackDescription& d,
     def.precision(17);
     def << definitionText(d) << "probes = " << probes.size() << "\n";
     for (const auto& p : probes) def << "probe = " << p.depth << " " << p.lateral << " " << p.x << "\n";
+    def << "probe_szz_recovery = mid-height linear\n"; // track/probe_recovery.h
     model.definition = def.str();
     return model;
 }

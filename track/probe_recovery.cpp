@@ -4,6 +4,7 @@
 #include "track/hexahedron_element.h"
 #include "track/isotropic_elasticity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -32,6 +33,66 @@ ProbeLocation locatePoint(const TrackMesh& mesh, const Eigen::Vector3d& p) {
     return loc;
 }
 
+namespace {
+
+// Mean height of a hexahedron's nodes and its vertical extent.
+struct VerticalExtent {
+    double bottom, mid, top;
+};
+VerticalExtent verticalExtent(const TrackMesh& mesh, int element) {
+    const Hexahedron& h = mesh.hexahedra[element];
+    VerticalExtent v{1e300, 0.0, -1e300};
+    for (int a = 0; a < 8; ++a) {
+        const double z = mesh.nodes[h.nodes[a]].z();
+        v.bottom = std::min(v.bottom, z);
+        v.top = std::max(v.top, z);
+        v.mid += z / 8.0;
+    }
+    return v;
+}
+
+// σ = D B u_e at `natural` in `element`, scattered with `weight` into rows `row0 …` (one row
+// for σzz only, six for the tensor).
+void addStressRows(const TrackMesh& mesh, const TrackDescription& d, const DofMap& dofs,
+                   int element, const Eigen::Vector3d& natural, double weight, int row,
+                   bool zzOnly, std::vector<Eigen::Triplet<double>>& out) {
+    const Hexahedron& h = mesh.hexahedra[element];
+    HexNodes x;
+    for (int a = 0; a < 8; ++a) x.row(a) = mesh.nodes[h.nodes[a]].transpose();
+    const Eigen::Matrix<double, 6, 24> db =
+        isotropicElasticity(layerMaterial(d, h.layer)) * hexStrainDisplacement(x, natural);
+    for (int a = 0; a < 8; ++a)
+        for (int c = 0; c < 3; ++c) {
+            const int dof = dofs.nodeDofs[h.nodes[a]][c];
+            if (dof < 0) continue;
+            if (zzOnly) {
+                out.emplace_back(row, dof, weight * db(2, 3 * a + c));
+            } else {
+                for (int s = 0; s < 6; ++s) out.emplace_back(6 * row + s, dof, weight * db(s, 3 * a + c));
+            }
+        }
+}
+
+// σzz at `point` with `weight`, averaged over the hexahedra that contain it (the point may
+// lie on a vertical face shared by neighbours along x or y). False if none contains it.
+bool addZzAt(const TrackMesh& mesh, const TrackDescription& d, const DofMap& dofs,
+             const Eigen::Vector3d& point, double weight, int row,
+             std::vector<Eigen::Triplet<double>>& out) {
+    const ProbeLocation loc = locatePoint(mesh, point);
+    const double w = weight / static_cast<double>(std::max<size_t>(1, loc.elements.size()));
+    for (size_t k = 0; k < loc.elements.size(); ++k)
+        addStressRows(mesh, d, dofs, loc.elements[k], loc.natural[k], w, row, true, out);
+    return !loc.elements.empty();
+}
+
+// The element holding `point` (the first found), or -1.
+int elementAt(const TrackMesh& mesh, const Eigen::Vector3d& point) {
+    const ProbeLocation loc = locatePoint(mesh, point);
+    return loc.elements.empty() ? -1 : loc.elements[0];
+}
+
+} // namespace
+
 void buildProbeRows(const TrackMesh& mesh, const TrackDescription& d, const DofMap& dofs,
                     FullModel& model) {
     using Triplet = Eigen::Triplet<double>;
@@ -49,21 +110,41 @@ void buildProbeRows(const TrackMesh& mesh, const TrackDescription& d, const DofM
                              v, "a point inside the solid part of the model described by " +
                                     d.sourceFile);
         }
+        // Full tensor: the element value at the point (mean over the elements that share it).
         const double w = 1.0 / static_cast<double>(loc.elements.size());
-        for (size_t k = 0; k < loc.elements.size(); ++k) {
-            const Hexahedron& h = mesh.hexahedra[loc.elements[k]];
-            HexNodes x;
-            for (int a = 0; a < 8; ++a) x.row(a) = mesh.nodes[h.nodes[a]].transpose();
-            const Eigen::Matrix<double, 6, 24> db =
-                isotropicElasticity(layerMaterial(d, h.layer)) * hexStrainDisplacement(x, loc.natural[k]);
-            for (int a = 0; a < 8; ++a)
-                for (int c = 0; c < 3; ++c) {
-                    const int dof = dofs.nodeDofs[h.nodes[a]][c];
-                    if (dof < 0) continue;
-                    for (int s = 0; s < 6; ++s)
-                        stress.emplace_back(int(6 * p + s), dof, w * db(s, 3 * a + c));
-                    szz.emplace_back(int(p), dof, w * db(2, 3 * a + c));
-                }
+        for (size_t k = 0; k < loc.elements.size(); ++k)
+            addStressRows(mesh, d, dofs, loc.elements[k], loc.natural[k], w, int(p), false, stress);
+
+        // σzz: a trilinear hexahedron's εzz is constant through its height, so the point value
+        // is a staircase in depth. σzz is instead sampled at the mid-heights of the element
+        // holding the point and of its vertical neighbour on the point's side (the element
+        // centre is where a linear element's stress is most accurate: Zienkiewicz & Zhu,
+        // superconvergent patch recovery, 1992) and interpolated linearly in z. σzz is the
+        // traction on horizontal planes, continuous across layer interfaces, so the
+        // interpolation may cross them. At the model's top or bottom the mid-height value is used.
+        {
+            // On an interface the point belongs to both sides: start from the lower element.
+            int lower = loc.elements[0];
+            for (int e : loc.elements)
+                if (verticalExtent(mesh, e).mid < verticalExtent(mesh, lower).mid) lower = e;
+            const VerticalExtent ext = verticalExtent(mesh, lower);
+            const double gap = 1e-6 * (ext.top - ext.bottom);
+            const bool upperHalf = point.z() >= ext.mid;
+            const Eigen::Vector3d here(point.x(), point.y(), ext.mid);
+            const int nbr = elementAt(mesh, Eigen::Vector3d(point.x(), point.y(),
+                                                            upperHalf ? ext.top + gap : ext.bottom - gap));
+            const double zNbr = nbr >= 0 ? verticalExtent(mesh, nbr).mid : ext.mid;
+            const double t = nbr >= 0 ? (point.z() - ext.mid) / (zNbr - ext.mid) : 0.0; // in [0, 1]
+            std::vector<Eigen::Triplet<double>> rows;
+            bool ok = addZzAt(mesh, d, dofs, here, 1.0 - t, int(p), rows);
+            if (ok && t > 0.0)
+                ok = addZzAt(mesh, d, dofs, Eigen::Vector3d(point.x(), point.y(), zNbr), t, int(p), rows);
+            if (ok) {
+                szz.insert(szz.end(), rows.begin(), rows.end());
+            } else { // not expected for points inside the solid; the point value then
+                for (size_t k = 0; k < loc.elements.size(); ++k)
+                    addStressRows(mesh, d, dofs, loc.elements[k], loc.natural[k], w, int(p), true, szz);
+            }
         }
         // Displacement is continuous: any containing element gives the same interpolation.
         Eigen::Matrix<double, 8, 1> n;

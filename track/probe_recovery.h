@@ -1,11 +1,15 @@
 // Probe recovery rows: σ (full tensor), σzz and the displacement at a point, as sparse rows
 // acting on the free DOF vector.
 //
-// Stress at a point comes from the strain–displacement matrix B of the hexahedron containing
-// it, evaluated at the point's natural coordinates (σ = D B u_e). A point on a face, edge or
-// node shared by several hexahedra (for example a probe exactly on a layer interface, such as
-// depth 0 = top of the bedding surface) gets the plain average over all the hexahedra that
-// contain it: for σzz on a horizontal interface that is the mean of the two sides' tractions.
+// The full stress tensor at a point comes from the strain–displacement matrix B of the
+// hexahedron containing it, evaluated at the point's natural coordinates (σ = D B u_e); a
+// point on a face, edge or node shared by several hexahedra gets the plain average over them.
+// σzz, the probes' main output, is recovered differently: a trilinear hexahedron's εzz is
+// constant through its height, so point values would be a staircase in depth. σzz is taken at
+// the mid-height of the element holding the point and of its vertical neighbour on the
+// point's side, and interpolated linearly in z between them (σzz, the traction on horizontal
+// planes, is continuous across layer interfaces). Row 2 of a probe's tensor is therefore the
+// point value, not the probe's σzz.
 //
 // Frame: track frame (full_model.h); the probe's point is (x, lateral, −depth).
 #pragma once

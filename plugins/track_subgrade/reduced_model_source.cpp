@@ -38,6 +38,7 @@ std::string fullModelDefinition(const track::TrackDescription& desc,
     def.precision(17);
     def << track::definitionText(desc) << "probes = " << probes.size() << "\n";
     for (const auto& p : probes) def << "probe = " << p.depth << " " << p.lateral << " " << p.x << "\n";
+    def << "probe_szz_recovery = mid-height linear\n"; // track/probe_recovery.h
     return def.str();
 }
 
