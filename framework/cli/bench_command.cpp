@@ -5,6 +5,7 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
+#include "framework/api/scenario.h"
 #include "framework/api/track_coupling.h"
 #include "framework/cli/bench_support.h"
 #include "framework/plugin/plugin_host.h"
@@ -39,18 +40,27 @@ struct CoupledOptions {
 void runCoupled(const CoupledOptions& o) {
     PluginHost& host = PluginHost::instance();
     host.loadAll();
+    // The study's own case (its probes, irregularity, output rate and step), so that the
+    // benchmark measures what `trackbed run heavy-haul-study` runs and shares its cached model.
+    std::unique_ptr<Scenario> study = host.registry().makeScenario("heavy-haul-study");
+    ParameterSet params(study->parameters());
+    const std::string where = "trackbed bench coupled";
+    params.set("axle_loads", formatValue(o.axleLoad), where);
+    params.set("speeds", "5," + formatValue(o.speedKmh), where);
+    params.set("cars", std::to_string(o.cars), where);
+    params.set("track", o.track, where);
+    params.set("irregularity", o.irregularity ? "true" : "false", where);
+    params.set("track_damping", o.damping, where);
+    if (o.timeStep > 0) params.set("time_step", formatValue(o.timeStep), where);
     CaseSpec spec;
+    bool found = false;
+    for (const CaseSpec& c : study->cases(params))
+        if (!c.quasiStatic && c.speedKmh == o.speedKmh) {
+            spec = c;
+            found = true;
+        }
+    if (!found) throw std::runtime_error("heavy-haul-study returned no dynamic case at the benchmark speed");
     spec.id = "bench_coupled";
-    spec.vehicleFile = findData(vehicleSearchPath(), ".urdf",
-                                "wagon-" + std::to_string(static_cast<int>(o.axleLoad)) + "t");
-    spec.trackFile = findData(trackSearchPath(), ".toml", o.track);
-    spec.cars = o.cars;
-    spec.speedKmh = o.speedKmh;
-    spec.axleLoadT = o.axleLoad;
-    spec.timeStep = o.timeStep;
-    spec.modalTrackDamping = o.damping == "modal";
-    spec.irregularity.enabled = o.irregularity;
-    for (double d : {0.0, 0.7, 3.0, 9.0}) spec.probes.push_back({d, 0.0, -1.0, "centreline"});
     RunSettings settings;
     const fs::path out = fs::temp_directory_path() / "trackbed-bench-coupled";
     fs::remove_all(out);
@@ -106,8 +116,8 @@ void addBenchCommand(CLI::App& app) {
     CLI::App* coupled = bench->add_subcommand(
         "coupled", "One coupled case (default: 30 t, 100 km/h, 8 cars, heavy-haul track)");
     coupled->add_option("--cars", o->cars, "cars")->check(CLI::Range(1, 20));
-    coupled->add_option("--speed", o->speedKmh, "km/h")->check(CLI::Range(1.0, 120.0));
-    coupled->add_option("--axle-load", o->axleLoad, "t (selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
+    coupled->add_option("--speed", o->speedKmh, "km/h (above the study's 5 km/h static reference)")->check(CLI::Range(10.0, 120.0));
+    coupled->add_option("--axle-load", o->axleLoad, "t (23, 25, 27 or 30: selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
     coupled->add_option("--time-step", o->timeStep, "s (0: the run loop's default)")->check(CLI::Range(0.0, 1e-2));
     coupled->add_option("--track", o->track, "track description");
     coupled->add_option("--track-damping", o->damping, "full|modal")->check(CLI::IsMember({"full", "modal"}));

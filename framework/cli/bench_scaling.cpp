@@ -1,6 +1,6 @@
 // trackbed bench scaling: cost of the coupled run against train length (2, 4, 8 cars on the
-// default track) and model length (0.5×, 1×, 2× the track's [model] length, 8 cars), 30 t at
-// 100 km/h with the study's irregularity (seed 1). Each variant is one whole case; the reduced
+// default track) and model length (0.5×, 1×, 2× the track's [model] length, 8 cars):
+// heavy-haul-study's 30 t case at 100 km/h (its probes, irregularity and seed 1). Each variant is one whole case; the reduced
 // models are built or loaded first and timed apart. A whole case's simulated time grows with
 // the train and the model (the train must pass the section), so two figures are fitted:
 // the exponent of the case's wall time and that of wall time per simulated second (the
@@ -8,6 +8,7 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
+#include "framework/api/scenario.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/case_runner.h"
@@ -79,7 +80,6 @@ void runScaling(const ScalingOptions& o) {
     host.loadAll();
     Registry& registry = host.registry();
     const std::string baseTrack = findData(trackSearchPath(), ".toml", o.track);
-    const std::string wagon = findData(vehicleSearchPath(), ".urdf", "wagon-30t");
     const fs::path dir = fs::temp_directory_path() / "trackbed-bench-scaling";
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -93,30 +93,33 @@ void runScaling(const ScalingOptions& o) {
         variants.push_back({"length x" + std::to_string(f).substr(0, 4), 8, t.first, t.second});
     }
 
-    std::vector<ProbeSpec> probes;
-    for (double d : {0.0, 0.7, 3.0, 9.0}) probes.push_back({d, 0.0, -1.0, "centreline"});
-    std::printf("scaling: 30 t, %.0f km/h, probes at 0, 0.7, 3, 9 m\n", o.speedKmh);
+    // Each variant is heavy-haul-study's own 30 t case at the speed (its 36 probes,
+    // irregularity, output rate and step), so the 1x model is the study's cached one.
+    std::unique_ptr<Scenario> study = registry.makeScenario("heavy-haul-study");
+    auto studyCase = [&](int cars, const std::string& trackFile) {
+        ParameterSet params(study->parameters());
+        const std::string where = "trackbed bench scaling";
+        params.set("axle_loads", "30", where);
+        params.set("speeds", "5," + formatValue(o.speedKmh), where);
+        params.set("cars", std::to_string(cars), where);
+        params.set("track", trackFile, where);
+        if (o.timeStep > 0) params.set("time_step", formatValue(o.timeStep), where);
+        for (const CaseSpec& c : study->cases(params))
+            if (!c.quasiStatic) return c;
+        throw std::runtime_error("heavy-haul-study returned no dynamic case");
+    };
+    std::printf("scaling: heavy-haul-study's 30 t case at %.0f km/h\n", o.speedKmh);
     for (auto& v : variants) {
+        CaseSpec spec = studyCase(v.cars, v.trackFile);
+        spec.id = "scaling";
         const auto t0 = std::chrono::steady_clock::now();
         CouplingSetup setup;
         setup.trackFile = v.trackFile;
         setup.cacheDir = o.cache;
-        setup.probes = probes;
+        setup.probes = spec.probes;
         registry.makeTrackCoupling("track_subgrade")->prepare(setup);
         v.prepare = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-        CaseSpec spec;
-        spec.id = "scaling";
-        spec.vehicleFile = wagon;
-        spec.trackFile = v.trackFile;
-        spec.cars = v.cars;
-        spec.speedKmh = o.speedKmh;
-        spec.axleLoadT = 30;
-        spec.timeStep = o.timeStep;
-        spec.irregularity.enabled = true;
-        spec.irregularity.seed = 1;
-        spec.probes = probes;
-        spec.outputRateHz = 2000;
         RunSettings settings;
         settings.outDir = (dir / "runs").string();
         settings.cacheDir = o.cache;
