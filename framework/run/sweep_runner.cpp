@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -102,6 +103,36 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
     for (const auto& c : cases)
         if (vehicles.insert(c.vehicleFile).second) vehicles::loadVehicle(c.vehicleFile);
 
+    // Build (or load) each distinct track model once, serially, so parallel cases only read
+    // the cache. Every case's model is prepared, finished or not: its hash tells whether a
+    // finished case was computed with the model the current code and inputs define.
+    auto modelKey = [](const CaseSpec& c) {
+        std::ostringstream key;
+        key << c.trackFile;
+        for (const auto& p : c.probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
+        return key.str();
+    };
+    std::map<std::string, std::string> modelHash; // key → hash ("" if it could not be prepared)
+    for (const auto& c : cases) {
+        const std::string key = modelKey(c);
+        if (modelHash.count(key)) continue;
+        modelHash[key] = "";
+        try {
+            CouplingSetup setup;
+            setup.trackFile = c.trackFile;
+            setup.cacheDir = options.run.cacheDir;
+            setup.probes = c.probes;
+            if (!options.quiet) std::fprintf(stderr, "preparing track model for %s\n", c.trackFile.c_str());
+            auto coupling = registry.makeTrackCoupling(options.run.couplingName);
+            coupling->prepare(setup);
+            modelHash[key] = coupling->trackModelHash();
+        } catch (const InputError&) {
+            throw; // bad input stops the sweep before any case runs (exit 2)
+        } catch (const std::exception&) {
+            // A numerical fault: each case reports it with its own context.
+        }
+    }
+
     std::vector<CaseResult> results(cases.size());
     std::vector<size_t> todo;
     for (size_t i = 0; i < cases.size(); ++i) {
@@ -110,6 +141,12 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
             const std::string folder = (fs::path(options.run.outDir) / cases[i].id).string();
             std::string text = readFile(folder + "/summary.json");
             changed = changedInput(text, caseInputsJson(cases[i]));
+            if (changed.empty()) {
+                const auto summary = nlohmann::json::parse(text, nullptr, false);
+                const std::string was = summary.is_object() ? summary.value("track_model_hash", "") : "";
+                const std::string now = modelHash[modelKey(cases[i])];
+                if (was != now) changed = "track model " + was + " -> " + now;
+            }
             if (changed.empty()) {
                 results[i].spec = cases[i];
                 results[i].ok = true;
@@ -128,28 +165,6 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
     if (!options.quiet) {
         std::fprintf(stderr, "%zu cases, %zu finished earlier, %zu to run\n", cases.size(),
                      cases.size() - todo.size(), todo.size());
-    }
-
-    // Build (or load) each distinct track model once, serially, so parallel cases only read
-    // the cache.
-    std::set<std::string> prepared;
-    for (size_t i : todo) {
-        std::ostringstream key;
-        key << cases[i].trackFile;
-        for (const auto& p : cases[i].probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
-        if (!prepared.insert(key.str()).second) continue;
-        try {
-            CouplingSetup setup;
-            setup.trackFile = cases[i].trackFile;
-            setup.cacheDir = options.run.cacheDir;
-            setup.probes = cases[i].probes;
-            if (!options.quiet) std::fprintf(stderr, "preparing track model for %s\n", cases[i].trackFile.c_str());
-            registry.makeTrackCoupling(options.run.couplingName)->prepare(setup);
-        } catch (const InputError&) {
-            throw; // bad input stops the sweep before any case runs (exit 2)
-        } catch (const std::exception&) {
-            // A numerical fault: each case reports it with its own context.
-        }
     }
 
     // Only now, with every input read, does the output folder appear; stale partial case
