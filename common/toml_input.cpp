@@ -151,11 +151,26 @@ bool TomlTable::has(const std::string& key) const {
 
 namespace {
 const toml::value& as(const void* p) { return *static_cast<const toml::value*>(p); }
+// The value as a message shows it. Tables and arrays holding tables or arrays are only
+// named: toml11's serializer formats a nested value again at every level (time doubling
+// per level: a 60-byte file of 24 dotted-key levels over a multi-line string took minutes;
+// found by fuzz_irregularity_spec). A long value is cut at a character boundary.
 std::string show(const toml::value& v) {
+    if (v.is_table()) return "(a table)";
+    if (v.is_array())
+        for (const auto& e : v.as_array())
+            if (e.is_table() || e.is_array())
+                return "(a nested array of " + std::to_string(v.as_array().size()) + " elements)";
     std::ostringstream out;
     out << v;
     std::string s = out.str();
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    constexpr std::size_t kMaxShown = 80;
+    if (s.size() > kMaxShown) {
+        std::size_t cut = kMaxShown;
+        while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut; // UTF-8 continuation byte
+        s = s.substr(0, cut) + "... (" + std::to_string(s.size()) + " characters)";
+    }
     return s;
 }
 } // namespace
