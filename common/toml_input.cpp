@@ -81,6 +81,63 @@ void requireUtf8(const std::string& text, const std::string& name) {
     }
 }
 
+// toml11 3.7 parses nested arrays and inline tables by recursion without a depth limit: a
+// file of a few thousand '[' overflows the stack (found by fuzz_irregularity_spec; about
+// 1100 levels under AddressSanitizer). Real inputs nest two or three levels, so brackets and
+// braces outside strings and comments are counted first and deep nesting is refused.
+void requireShallowNesting(const std::string& text, const std::string& name) {
+    constexpr int kMaxDepth = 64;
+    int line = 1, column = 1, depth = 0;
+    size_t i = 0;
+    // Advances over one byte, keeping the line and column of the message.
+    auto step = [&] {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+        ++i;
+    };
+    auto startsWith = [&](const char* s) { return text.compare(i, std::char_traits<char>::length(s), s) == 0; };
+    while (i < text.size()) {
+        const char c = text[i];
+        if (c == '#') {
+            while (i < text.size() && text[i] != '\n') step();
+        } else if (startsWith("\"\"\"") || startsWith("'''")) {
+            // Multi-line string (TOML 1.0 "String"): basic ones have backslash escapes.
+            const bool basic = c == '"';
+            const char* close = basic ? "\"\"\"" : "'''";
+            for (int k = 0; k < 3; ++k) step();
+            while (i < text.size() && !startsWith(close)) {
+                if (basic && text[i] == '\\' && i + 1 < text.size()) step();
+                step();
+            }
+            for (int k = 0; k < 3 && i < text.size(); ++k) step();
+        } else if (c == '"' || c == '\'') {
+            // One-line string: ends at its quote or, if unterminated, at the end of the line.
+            step();
+            while (i < text.size() && text[i] != c && text[i] != '\n') {
+                if (c == '"' && text[i] == '\\' && i + 1 < text.size() && text[i + 1] != '\n') step();
+                step();
+            }
+            if (i < text.size() && text[i] == c) step();
+        } else {
+            if (c == '[' || c == '{') {
+                if (++depth > kMaxDepth) {
+                    throw InputError(InputLocation{name, line, ""},
+                                     "arrays or inline tables nested deeper than " + std::to_string(kMaxDepth) +
+                                         " levels at column " + std::to_string(column),
+                                     "at most " + std::to_string(kMaxDepth) + " levels of nesting");
+                }
+            } else if ((c == ']' || c == '}') && depth > 0) {
+                --depth;
+            }
+            step();
+        }
+    }
+}
+
 } // namespace
 
 TomlTable TomlTable::parseFile(const std::string& path) {
@@ -93,6 +150,7 @@ TomlTable TomlTable::parseFile(const std::string& path) {
 
 TomlTable TomlTable::parseString(const std::string& text, const std::string& name) {
     requireUtf8(text, name);
+    requireShallowNesting(text, name);
     auto doc = std::make_shared<Document>();
     doc->fileName = name;
     std::istringstream in(text);

@@ -81,6 +81,9 @@ TEST(InputChecksTrack, EveryRemainingRowNamesFileKeyAndValue) {
         {withValue(good, "sleeper", "width", "0.6"), {"sleeper.width", "0.6", "fastener spacing 0.6"}},
         {good + "\n[extra]\nx = 1\n", {"extra", "(unknown key)"}},
         {good.substr(0, good.size() / 2) + "\n[rail\n", {"t.toml", "TOML syntax error"}},
+        // Pad stiffness 1000x too large (N/m typed for kN/m) or too small: outside [1e6, 5e9] N/m.
+        {withValue(good, "fastener", "stiffness_vertical", "120e9"), {"t.toml:", "fastener.stiffness_vertical", "a number in ["}},
+        {withValue(good, "fastener", "stiffness_lateral", "1e5"), {"fastener.stiffness_lateral", "a number in ["}},
     };
     for (size_t i = 0; i < rows.size(); ++i)
         expectInputError([&] { track::parseTrackDescription(rows[i].text, "t.toml"); }, rows[i].fragments,
@@ -190,7 +193,9 @@ TEST(InputChecksParameters, EveryRemainingRowNamesSourceKeyAndValue) {
     ParameterSet p({{"speeds", T::NumberList, "5", 1, 120, {}, ""},
                     {"cars", T::Integer, "1", 1, 20, {}, ""},
                     {"irregularity", T::Boolean, "true", 0, 0, {}, ""},
-                    {"sato_A", T::Number, "0", 0, 1e-5, {}, ""}});
+                    {"sato_A", T::Number, "0", 0, 1e-5, {}, ""},
+                    // Declared without a useful range: only the 2^53 limit applies.
+                    {"count", T::Integer, "1", -1e308, 1e308, {}, ""}});
     const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> rows = {
         {"speeds", "", {"src", "speeds", "\"\"", "comma-separated list"}},
         {"speeds", "5,,6", {"speeds", "\"\"", "comma-separated list"}},
@@ -201,9 +206,15 @@ TEST(InputChecksParameters, EveryRemainingRowNamesSourceKeyAndValue) {
         {"sato_A", "1e-3", {"sato_A", "1e-3", "[0, 1e-05]"}},
         {"sato_A", "inf", {"sato_A", "\"inf\"", "a number"}},
         {"Speeds", "5", {"src", "Speeds", "(unknown parameter)", "one of: speeds, cars"}},
+        {"speeds", "50,100,", {"speeds", "\"\"", "comma-separated list"}},
+        // 2^53 + 2: a double holds it, but not every integer near it (fuzz_parameter_set).
+        {"count", "9007199254740994", {"count", "\"9007199254740994\"", "an integer"}},
+        {"count", "77777777777777777777777777777712", {"count", "an integer"}},
     };
     for (const auto& [key, value, fragments] : rows)
         expectInputError([&] { p.set(key, value, "src"); }, fragments, key + "=" + value);
+    p.set("count", "-9007199254740992", "src");
+    EXPECT_EQ(p.integer("count"), -9007199254740992L) << "2^53 is still an exact integer";
     // A bad default is the scenario's fault, caught when its parameters are declared.
     expectInputError([] { ParameterSet({{"x", T::Number, "abc", 0, 1, {}, ""}}); },
                      {"default of scenario parameter", "x", "\"abc\""}, "bad default");
@@ -290,4 +301,61 @@ TEST(InputChecksToml, TextThatIsNotUtf8IsRefusedBeforeParsing) {
                      {"latin1.toml:2", "UTF-8"}, "invalid UTF-8 in a literal key");
     expectInputError([] { TomlTable::parseString("# caf\xe9\nclass = 6\n", "latin1.toml"); },
                      {"latin1.toml:1", "UTF-8"}, "invalid UTF-8 in a comment");
+}
+
+// common/toml_input.cpp: a message names a table or a nested array instead of printing it.
+// toml11's serializer doubles its time with each nesting level; fuzz_irregularity_spec found
+// a 345-byte file (16 dotted-key levels over a multi-line string) that took 5-15 s to refuse.
+// At 40 levels the old message would take longer than this test's CTest timeout (300 s).
+TEST(InputChecksToml, NestedValueInAMessageIsNamedNotPrinted) {
+    std::string deep = "class";
+    for (int i = 0; i < 40; ++i) deep += ".k" + std::to_string(i);
+    deep += " = '''a\nb'''\n";
+    expectInputError(
+        [&] {
+            TomlTable t = TomlTable::parseString(deep, "irr.toml");
+            contact::readIrregularitySpec(t);
+        },
+        {"irr.toml", "class", "(a table)", "an integer"}, "class as a 40-level table");
+    expectInputError(
+        [&] {
+            TomlTable t = TomlTable::parseString(
+                "class = [" + std::string(19, '[') + "1" + std::string(19, ']') + ", [2]]\n", "irr.toml");
+            contact::readIrregularitySpec(t);
+        },
+        {"irr.toml:1", "class", "(a nested array of 2 elements)", "an integer"}, "class as nested arrays");
+    // A long value is shown by its first 80 characters and its length.
+    try {
+        TomlTable t = TomlTable::parseString("class = \"" + std::string(5000, 'x') + "\"\n", "irr.toml");
+        contact::readIrregularitySpec(t);
+        ADD_FAILURE() << "a 5000-character class was accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("(5002 characters)"), std::string::npos) << m;
+        EXPECT_LT(m.size(), 300u) << m; // 80 shown + file, key and expectation
+    }
+}
+
+// common/toml_input.cpp: toml11 parses nested arrays and inline tables by unbounded
+// recursion; fuzz_irregularity_spec overflowed the stack with 1107 '['. The checked reader
+// refuses more than 64 levels before toml11 sees the text, and counts only real brackets.
+TEST(InputChecksToml, DeepNestingIsRefusedBeforeParsing) {
+    expectInputError([] { TomlTable::parseString("class = 6\ncomponents = " + std::string(100000, '[') + "\n", "irr.toml"); },
+                     {"irr.toml:2", "nested deeper than 64", "at most 64 levels"}, "100000 '['");
+    expectInputError([] {
+        std::string inline_tables = "a = ";
+        for (int i = 0; i < 65; ++i) inline_tables += "{b = ";
+        TomlTable::parseString(inline_tables + "1" + std::string(65, '}') + "\n", "t.toml");
+    }, {"t.toml:1", "at most 64 levels"}, "65 inline tables");
+    // 64 levels are parsed; brackets inside strings and comments are not nesting.
+    const std::string deep64 = "a = " + std::string(64, '[') + "1" + std::string(64, ']') + "\n";
+    EXPECT_NO_THROW(TomlTable::parseString(deep64, "t.toml"));
+    const std::string quoted = "# " + std::string(100, '[') + "\n"
+                               "b = \"" + std::string(100, '[') + "\\\"\"\n"
+                               "c = '" + std::string(100, '{') + "'\n"
+                               "d = \"\"\"\n" + std::string(100, '[') + "\"\"\"\n"
+                               "e = '''" + std::string(100, '[') + "'''\n";
+    TomlTable t = TomlTable::parseString(quoted, "t.toml");
+    EXPECT_EQ(t.string("b"), std::string(100, '[') + "\"");
+    EXPECT_EQ(t.string("c"), std::string(100, '{'));
 }
