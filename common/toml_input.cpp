@@ -85,7 +85,8 @@ void requireUtf8(const std::string& text, const std::string& name) {
 // file of a few thousand '[' overflows the stack (found by fuzz_irregularity_spec; about
 // 1100 levels under AddressSanitizer). Real inputs nest two or three levels, so brackets and
 // braces outside strings and comments are counted first and deep nesting is refused.
-void requireShallowNesting(const std::string& text, const std::string& name) {
+// The same pass refuses empty arrays, which toml11 also mishandles (see below).
+void requireSafeForToml11(const std::string& text, const std::string& name) {
     constexpr int kMaxDepth = 64;
     int line = 1, column = 1, depth = 0;
     size_t i = 0;
@@ -123,6 +124,25 @@ void requireShallowNesting(const std::string& text, const std::string& name) {
             }
             if (i < text.size() && text[i] == c) step();
         } else {
+            if (c == '[') {
+                // toml11 3.7 takes back() of an empty array when a later dotted key or table
+                // header goes through its key (`a = []` then `a.b = 1`): undefined behaviour,
+                // found by fuzz_irregularity_spec. No input of trackbed needs an empty array.
+                size_t j = i + 1;
+                while (j < text.size()) {
+                    if (text[j] == '#') {
+                        while (j < text.size() && text[j] != '\n') ++j;
+                    } else if (text[j] == ' ' || text[j] == '\t' || text[j] == '\r' || text[j] == '\n') {
+                        ++j;
+                    } else {
+                        break;
+                    }
+                }
+                if (j < text.size() && text[j] == ']') {
+                    throw InputError(InputLocation{name, line, ""}, "[] (an empty array) at column " + std::to_string(column),
+                                     "an array with at least one element");
+                }
+            }
             if (c == '[' || c == '{') {
                 if (++depth > kMaxDepth) {
                     throw InputError(InputLocation{name, line, ""},
@@ -150,7 +170,7 @@ TomlTable TomlTable::parseFile(const std::string& path) {
 
 TomlTable TomlTable::parseString(const std::string& text, const std::string& name) {
     requireUtf8(text, name);
-    requireShallowNesting(text, name);
+    requireSafeForToml11(text, name);
     auto doc = std::make_shared<Document>();
     doc->fileName = name;
     std::istringstream in(text);

@@ -359,3 +359,19 @@ TEST(InputChecksToml, DeepNestingIsRefusedBeforeParsing) {
     EXPECT_EQ(t.string("b"), std::string(100, '[') + "\"");
     EXPECT_EQ(t.string("c"), std::string(100, '{'));
 }
+
+// common/toml_input.cpp: toml11 3.7 takes back() of an empty vector when a dotted key or a
+// table header goes through a key holding an empty array (UndefinedBehaviorSanitizer in
+// insert_nested_key; found by fuzz_irregularity_spec). Empty arrays are refused before
+// parsing; a bracket pair with only blanks and comments inside is empty too.
+TEST(InputChecksToml, EmptyArrayIsRefusedBeforeParsing) {
+    expectInputError([] { TomlTable::parseString("a.b = []\na.b.c = 1\n", "t.toml"); },
+                     {"t.toml:1", "[] (an empty array) at column 7", "at least one element"}, "a.b = [] then a.b.c");
+    expectInputError([] { TomlTable::parseString("[a]\nb = [ # none\n ]\n[a.b.c]\nd = 1\n", "t.toml"); },
+                     {"t.toml:2", "an empty array"}, "b = [ comment ] then [a.b.c]");
+    expectInputError([] { TomlTable::parseString("class = 6\ncomponents = []\n", "irr.toml"); },
+                     {"irr.toml:2", "an empty array"}, "components = []");
+    // Brackets in a string are text, and a table header is not an array.
+    TomlTable t = TomlTable::parseString("s = \"[]\"\n[x]\ny = [1]\n", "t.toml");
+    EXPECT_EQ(t.string("s"), "[]");
+}
