@@ -1,7 +1,8 @@
 // Interrupted sweeps and determinism (label validation: several tiny coupled sweeps).
-// A sweep killed with SIGKILL at random moments and rerun: no case folder is ever partial,
-// finished cases are not redone (their summary.json keeps its bytes and mtime), and the
-// final summary.json equals that of an uninterrupted run. The same inputs give the same
+// A sweep killed with SIGKILL (once right after its first case, then at random moments) and
+// rerun: no case folder is ever partial, finished cases are not redone (their summary.json
+// keeps its bytes and mtime), and the final summary.json and case tables equal those of an
+// uninterrupted run. The same inputs give the same
 // summary with --jobs 1 and --jobs 2.
 #include "robustness_support.h"
 
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -45,6 +47,16 @@ std::map<std::string, Finished> finishedCases(const std::string& out, const std:
                        fs::last_write_time(e.path() / "summary.json")};
     }
     return cases;
+}
+
+// True while a case is being written: its folder is still <id>.partial.
+bool anyPartial(const std::string& out) {
+    std::error_code ec;
+    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0) return true;
+    }
+    return false;
 }
 
 // The sweep summary without what may differ between equal runs: per-case wall time is
@@ -80,20 +92,56 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
     std::set<std::string> ids;
     for (const auto& c : expected["cases"]) ids.insert(c["id"].get<std::string>());
 
+    // Each case's wall time in the reference (its own summary.json keeps it).
+    std::map<std::string, double> caseWall;
+    for (const auto& id : ids) {
+        const auto c = nlohmann::json::parse(readText(dir + "/reference/" + id + "/summary.json"));
+        caseWall[id] = c.value("wall_time_s", 1.0);
+    }
+
     // Fixed seed: the kill moments are random but the test is repeatable.
     std::mt19937 rng(20240611u);
-    // Early moments: a killed run must not get to finish (its speed varies with the load).
-    std::uniform_real_distribution<double> moment(0.02 * wall, 0.4 * wall);
-    bool interruptedMidSweep = false;
+    int killedMidSweep = 0;
     const std::string out = dir + "/killed";
     std::map<std::string, Finished> before;
-    for (int round = 0; round < 3; ++round) {
+    // Round 0 is killed as soon as its first case folder appears, whatever the load: the
+    // rounds after it then always start with some cases finished and some not, so "finished
+    // cases are not redone" is checked on every run of the test. Rounds 1-3 are killed at a
+    // random moment after their first case has started (a .partial folder exists), drawn
+    // within the reference's wall time of the cases still to run, so that most kills land
+    // inside a case (the model preparation before it is not what is tested).
+    for (int round = 0; round < 4; ++round) {
         const pid_t pid = spawnTrackbed(tinyRunArgs(out, kSweep), dir + "/killed.err");
         ASSERT_GT(pid, 0);
-        std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
-        kill(-pid, SIGKILL);
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::duration<double>(3 * wall);
         int status = 0;
-        waitpid(pid, &status, 0);
+        bool exited = false;
+        // Polling every 20 ms: short against one integrated case (about a second here).
+        auto waitFor = [&](const std::function<bool()>& ready) {
+            while (!ready() && std::chrono::steady_clock::now() < giveUp) {
+                if (waitpid(pid, &status, WNOHANG) == pid) {
+                    exited = true;
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+        };
+        if (round == 0) {
+            waitFor([&] { return !finishedCases(out, ids).empty(); });
+        } else {
+            double remaining = 0;
+            for (const auto& id : ids)
+                if (!before.count(id)) remaining += caseWall[id];
+            waitFor([&] { return anyPartial(out); });
+            if (!exited) {
+                std::this_thread::sleep_for(std::chrono::duration<double>(
+                    std::uniform_real_distribution<double>(0.0, remaining)(rng)));
+            }
+        }
+        if (!exited) {
+            kill(-pid, SIGKILL);
+            waitpid(pid, &status, 0);
+        }
         const auto now = finishedCases(out, ids);
         // Cases finished in an earlier round were not redone.
         for (const auto& [id, f] : before) {
@@ -101,11 +149,16 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
             EXPECT_EQ(now.at(id).summary, f.summary) << id << " was redone";
             EXPECT_EQ(now.at(id).mtime, f.mtime) << id << " was rewritten";
         }
-        interruptedMidSweep = interruptedMidSweep || now.size() < 3;
+        if (!exited && now.size() < 3) ++killedMidSweep;
+        if (round == 0) {
+            ASSERT_GE(now.size(), 1u) << "no case finished within 3x the reference time";
+            ASSERT_LT(now.size(), 3u) << "round 0 was not killed mid-sweep";
+        }
         before = now;
-        std::printf("round %d: killed after %zu finished case(s)\n", round, now.size());
+        std::printf("round %d: %s after %zu finished case(s)\n", round, exited ? "ended by itself" : "killed",
+                    now.size());
     }
-    EXPECT_TRUE(interruptedMidSweep) << "no kill landed before the sweep finished: the test checked nothing";
+    std::printf("%d of 4 kills landed mid-sweep\n", killedMidSweep);
     const Outcome last = runTrackbed(tinyRunArgs(out, kSweep), dir + "/last.err");
     ASSERT_EQ(last.exitCode, 0) << last.err;
     const auto after = finishedCases(out, ids);
@@ -114,6 +167,10 @@ TEST(InterruptedSweep, KilledAtRandomMomentsThenRerunEqualsAnUninterruptedRun) {
     }
     EXPECT_EQ(after.size(), 3u);
     EXPECT_EQ(sweepSummary(out), expected);
+    // The case tables too, byte for byte: resumed cases are the uninterrupted run's cases.
+    for (const auto& id : ids)
+        EXPECT_EQ(readText(out + "/" + id + "/histories.csv"), readText(dir + "/reference/" + id + "/histories.csv"))
+            << id;
     for (const auto& e : fs::directory_iterator(out))
         EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }

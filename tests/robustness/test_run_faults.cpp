@@ -48,11 +48,15 @@ void expectOneFailedCaseWithItsMessage(const nlohmann::json& summary, const Outc
 
 } // namespace
 
-// A time step 50 times the default makes the explicit integration unstable.
+// A time step 20 times the default (2.5e-4 s) makes the explicit integration unstable. The
+// run loop steps to every output time, so the step is at most the output interval: at the
+// default 2000 Hz a 5e-3 s step is cut to 5e-4 s and the run is stable. A 100 Hz output rate
+// (10 ms between samples) lets the 5 ms step be taken.
 TEST(RunFaults, TooLargeTimeStepStopsThatCaseOnly) {
     const std::string dir = scratchDir("fault_time_step");
     Outcome o;
-    const auto summary = runTwoCaseSweep(dir, "--set speeds=5,100 --set time_step=5e-3", o);
+    const auto summary =
+        runTwoCaseSweep(dir, "--set speeds=5,100 --set time_step=5e-3 --set output_rate_hz=100", o);
     expectOneFailedCaseWithItsMessage(summary, o, dir, "30t_100kmh_seed1");
 }
 
