@@ -242,6 +242,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         std::string method;
 
         CsvWriter histories(output.path("histories.csv"), probeHeader(probes));
+        std::string modelSummary;
 
         if (spec.quasiStatic) {
             // 3a. Quasi-static: the train's static wheel loads moved along in steps of 0.05 m.
@@ -337,6 +338,8 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             }
             simulated = duration;
             steps = integ.getNumStepsTaken();
+            // Before `system` (which owns the force element the summary reads) is destroyed.
+            modelSummary = coupling->modelSummaryJson();
             // The filter needs the cut-off well below the output Nyquist frequency.
             if (spec.outputRateHz >= 4 * kAccelerationLowPassHz && samples > 8) {
                 const Eigen::MatrixXd filtered =
@@ -353,7 +356,8 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         nlohmann::json summary = summaryJson(spec, probes, maxima, coupling->trackModelHash(),
                                              wall, simulated, steps, method);
-        summary["track_model"] = nlohmann::json::parse(coupling->modelSummaryJson());
+        if (modelSummary.empty()) modelSummary = coupling->modelSummaryJson(); // quasi-static
+        summary["track_model"] = nlohmann::json::parse(modelSummary);
         summary["front_axle_x0_m"] = x0;
         summary["inputs"] = nlohmann::json::parse(caseInputsJson(spec));
         // Timings and the model's origin differ between runs: kept out of the summary proper.
