@@ -1,6 +1,7 @@
 #include "plugins/track_subgrade/track_subgrade_force.h"
 
 #include "common/input_error.h"
+#include "contact/hertz_contact.h"
 
 #include <algorithm>
 #include <cassert>
@@ -48,7 +49,8 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     e.weights.resize(nw);
     e.node.assign(nw, -1);
     std::vector<int>& node = e.node;
-    std::vector<double> a(nw); // free compression of every wheel (m)
+    // e.compression holds the free compression until the loads are solved (step 3).
+    std::vector<double>& a = e.compression;
     for (int j = 0; j < nw; ++j) {
         const WheelContact& w = wheels_[j];
         const SimTK::Vec3 p = w.body.findStationLocationInGround(state, w.station);
@@ -102,11 +104,8 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         warmLoads_.resize(nw);
         for (int j = 0; j < nw; ++j) warmLoads_[j] = wheels_[j].staticLoad;
     }
-    std::vector<double> P(nw);
-    for (int j = 0; j < nw; ++j) {
-        // Hertz (Zhai 2020): P = (δ/G)^{3/2} for δ > 0, else 0 (loss of contact).
-        P[j] = a[j] > 0.0 ? std::pow(a[j] / wheels_[j].contactConstant, 1.5) : 0.0;
-    }
+    std::vector<double>& P = e.load;
+    for (int j = 0; j < nw; ++j) P[j] = contact::HertzContact{wheels_[j].contactConstant}.force(a[j]);
     if (m > 0) {
         e.freeCompression.resize(m);
         e.contactConstant.resize(m);
@@ -136,13 +135,9 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         for (int k = 0; k < m; ++k) P[onModel[k]] = e.coupledLoads[k];
     }
     for (int j = 0; j < nw; ++j) warmLoads_[j] = P[j];
-    for (int j = 0; j < nw; ++j) {
-        e.load[j] = P[j];
-        e.compression[j] = a[j];
-    }
     for (int k = 0; k < m; ++k) {
         const int j = onModel[k];
-        e.compression[j] = a[j] - e.coupledDeflection[k];
+        e.compression[j] -= e.coupledDeflection[k];
         e.railZ[j] -= e.coupledDeflection[k];
     }
 
