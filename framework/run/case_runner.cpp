@@ -26,6 +26,8 @@ namespace trackbed {
 namespace {
 
 constexpr double kmhToMs = 1.0 / 3.6;
+/// RK3 step when the case does not set one (s): docs/coupling.md, "Time step and damping".
+constexpr double kDefaultTimeStep = 2.5e-4;
 
 struct ProbeMaxima {
     std::vector<double> sigma, sigmaTime, az, azTime, uz;
@@ -165,12 +167,13 @@ std::vector<std::string> probeHeader(const std::vector<ProbeSpec>& probes) {
 
 } // namespace
 
-std::string caseInputsJson(const CaseSpec& spec) {
+std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHash) {
     nlohmann::json j;
     j["vehicle"] = spec.vehicleFile;
     j["vehicle_fnv"] = fileFingerprint(spec.vehicleFile);
     j["track"] = spec.trackFile;
     j["track_fnv"] = fileFingerprint(spec.trackFile);
+    j["track_model_hash"] = trackModelHash;
     j["cars"] = spec.cars;
     j["speed_kmh"] = spec.speedKmh;
     const auto& irr = spec.irregularity;
@@ -297,7 +300,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             coupling->initialize(state);
 
             const double duration = travel / speed;
-            const double dt = spec.timeStep > 0 ? spec.timeStep : 2.5e-4; // docs/coupling.md
+            const double dt = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
             SimTK::RungeKutta3Integrator integ(system);
             integ.setFixedStepSize(dt);
             integ.setAllowInterpolation(false);
@@ -359,7 +362,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         if (modelSummary.empty()) modelSummary = coupling->modelSummaryJson(); // quasi-static
         summary["track_model"] = nlohmann::json::parse(modelSummary);
         summary["front_axle_x0_m"] = x0;
-        summary["inputs"] = nlohmann::json::parse(caseInputsJson(spec));
+        summary["inputs"] = nlohmann::json::parse(caseInputsJson(spec, coupling->trackModelHash()));
         // Timings and the model's origin differ between runs: kept out of the summary proper.
         summary["track_model"].erase("origin");
         if (summary["track_model"].contains("track_contact_seconds")) {
@@ -368,7 +371,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             summary["track_model"].erase("track_contact_seconds");
             summary["track_model"].erase("force_evaluations");
         }
-        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : 2.5e-4;
+        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");
         output.commit();

@@ -28,10 +28,11 @@ struct RunSettings {
 /// Progress of one case: fraction done in [0, 1] and simulated time.
 using ProgressCallback = std::function<void(double fraction, double simulatedTime)>;
 
-/// Everything that defines a case's results, as a JSON object (file contents by FNV-1a hash):
-/// written into the case's summary.json as "inputs"; a rerun reruns a finished case whose
+/// Everything that defines a case's results, as a JSON object: the spec, the vehicle and track
+/// file contents (FNV-1a hash), the hash of the track model built from them, the version.
+/// Written into the case's summary.json as "inputs"; a rerun reruns a finished case whose
 /// inputs differ instead of reusing it.
-std::string caseInputsJson(const CaseSpec& spec);
+std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHash);
 
 /// Runs one case; failures (bad input, numerical faults) are returned in CaseResult, not thrown.
 CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& registry,

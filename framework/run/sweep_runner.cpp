@@ -104,8 +104,8 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
         if (vehicles.insert(c.vehicleFile).second) vehicles::loadVehicle(c.vehicleFile);
 
     // Build (or load) each distinct track model once, serially, so parallel cases only read
-    // the cache. Every case's model is prepared, finished or not: its hash tells whether a
-    // finished case was computed with the model the current code and inputs define.
+    // the cache. Every case's model is prepared, finished or not: its hash is one of the
+    // inputs that tell whether a finished case can be reused.
     auto modelKey = [](const CaseSpec& c) {
         std::ostringstream key;
         key << c.trackFile;
@@ -140,13 +140,7 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
         if (CaseOutput::isFinished(options.run.outDir, cases[i].id)) {
             const std::string folder = (fs::path(options.run.outDir) / cases[i].id).string();
             std::string text = readFile(folder + "/summary.json");
-            changed = changedInput(text, caseInputsJson(cases[i]));
-            if (changed.empty()) {
-                const auto summary = nlohmann::json::parse(text, nullptr, false);
-                const std::string was = summary.is_object() ? summary.value("track_model_hash", "") : "";
-                const std::string now = modelHash[modelKey(cases[i])];
-                if (was != now) changed = "track model " + was + " -> " + now;
-            }
+            changed = changedInput(text, caseInputsJson(cases[i], modelHash[modelKey(cases[i])]));
             if (changed.empty()) {
                 results[i].spec = cases[i];
                 results[i].ok = true;

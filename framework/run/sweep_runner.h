@@ -18,7 +18,8 @@ struct SweepOptions {
 };
 
 /// The first input that differs between a finished case's summary.json text and
-/// caseInputsJson() of the case as specified now, as "key old -> new"; "" when they agree.
+/// caseInputsJson() of the case as specified now (with its track model's hash), as
+/// "key old -> new"; "" when they agree.
 /// An unreadable summary, or one without recorded inputs, counts as differing.
 std::string changedInput(const std::string& summaryText, const std::string& inputsText);
 
