@@ -5,7 +5,6 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
-#include "framework/api/scenario.h"
 #include "framework/api/track_coupling.h"
 #include "framework/cli/bench_support.h"
 #include "framework/plugin/plugin_host.h"
@@ -40,26 +39,14 @@ struct CoupledOptions {
 void runCoupled(const CoupledOptions& o) {
     PluginHost& host = PluginHost::instance();
     host.loadAll();
-    // The study's own case (its probes, irregularity, output rate and step), so that the
-    // benchmark measures what `trackbed run heavy-haul-study` runs and shares its cached model.
-    std::unique_ptr<Scenario> study = host.registry().makeScenario("heavy-haul-study");
-    ParameterSet params(study->parameters());
-    const std::string where = "trackbed bench coupled";
-    params.set("axle_loads", formatValue(o.axleLoad), where);
-    params.set("speeds", "5," + formatValue(o.speedKmh), where);
-    params.set("cars", std::to_string(o.cars), where);
-    params.set("track", o.track, where);
-    params.set("irregularity", o.irregularity ? "true" : "false", where);
-    params.set("track_damping", o.damping, where);
-    if (o.timeStep > 0) params.set("time_step", formatValue(o.timeStep), where);
-    CaseSpec spec;
-    bool found = false;
-    for (const CaseSpec& c : study->cases(params))
-        if (!c.quasiStatic && c.speedKmh == o.speedKmh) {
-            spec = c;
-            found = true;
-        }
-    if (!found) throw std::runtime_error("heavy-haul-study returned no dynamic case at the benchmark speed");
+    std::vector<std::pair<std::string, std::string>> overrides{
+        {"cars", std::to_string(o.cars)},
+        {"track", o.track},
+        {"irregularity", o.irregularity ? "true" : "false"},
+        {"track_damping", o.damping}};
+    if (o.timeStep > 0) overrides.push_back({"time_step", formatValue(o.timeStep)});
+    CaseSpec spec = bench::studyCase(host.registry(), o.axleLoad, o.speedKmh, overrides,
+                                     "trackbed bench coupled");
     spec.id = "bench_coupled";
     RunSettings settings;
     const fs::path out = fs::temp_directory_path() / "trackbed-bench-coupled";

@@ -8,7 +8,6 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
-#include "framework/api/scenario.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/case_runner.h"
@@ -49,7 +48,7 @@ struct Variant {
 
 // A copy of the track description with [model] length set to about factor × its own, rounded
 // to an odd number of sleeper spacings so that a sleeper stays at mid-length (as in the
-// default track, docs/track.md).
+// default track, docs/track.md); factor 1 keeps the length.
 std::pair<std::string, double> scaledTrack(const std::string& file, double factor, const fs::path& dir) {
     std::ifstream in(file);
     std::stringstream text;
@@ -65,7 +64,7 @@ std::pair<std::string, double> scaledTrack(const std::string& file, double facto
     const double length = std::stod(m[2].str()), spacing = std::stod(sp[1].str());
     long bays = std::lround(factor * length / spacing);
     if (bays % 2 == 0) bays += 1;
-    const double scaled = bays * spacing;
+    const double scaled = factor == 1.0 ? length : bays * spacing; // 1x: the track as it is
     char value[32];
     std::snprintf(value, sizeof value, "%.6g", scaled);
     const std::string out = s.substr(0, m.position(0)) + m[1].str() + "length = " + value +
@@ -95,22 +94,15 @@ void runScaling(const ScalingOptions& o) {
 
     // Each variant is heavy-haul-study's own 30 t case at the speed (its 36 probes,
     // irregularity, output rate and step), so the 1x model is the study's cached one.
-    std::unique_ptr<Scenario> study = registry.makeScenario("heavy-haul-study");
-    auto studyCase = [&](int cars, const std::string& trackFile) {
-        ParameterSet params(study->parameters());
-        const std::string where = "trackbed bench scaling";
-        params.set("axle_loads", "30", where);
-        params.set("speeds", "5," + formatValue(o.speedKmh), where);
-        params.set("cars", std::to_string(cars), where);
-        params.set("track", trackFile, where);
-        if (o.timeStep > 0) params.set("time_step", formatValue(o.timeStep), where);
-        for (const CaseSpec& c : study->cases(params))
-            if (!c.quasiStatic) return c;
-        throw std::runtime_error("heavy-haul-study returned no dynamic case");
+    auto caseFor = [&](int cars, const std::string& trackFile) {
+        std::vector<std::pair<std::string, std::string>> overrides{{"cars", std::to_string(cars)},
+                                                                   {"track", trackFile}};
+        if (o.timeStep > 0) overrides.push_back({"time_step", formatValue(o.timeStep)});
+        return studyCase(registry, 30, o.speedKmh, overrides, "trackbed bench scaling");
     };
     std::printf("scaling: heavy-haul-study's 30 t case at %.0f km/h\n", o.speedKmh);
     for (auto& v : variants) {
-        CaseSpec spec = studyCase(v.cars, v.trackFile);
+        CaseSpec spec = caseFor(v.cars, v.trackFile);
         spec.id = "scaling";
         const auto t0 = std::chrono::steady_clock::now();
         CouplingSetup setup;

@@ -1,11 +1,15 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
+#include "framework/api/scenario.h"
+#include "framework/plugin/registry.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <stdexcept>
 #include <sys/resource.h>
 
 namespace fs = std::filesystem;
@@ -25,6 +29,21 @@ std::string findData(const std::vector<SearchDir>& path, const std::string& suff
         if (f.name == name && !f.shadowed) return f.path;
     throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
                      "an existing file or a " + suffix + " name on the search path");
+}
+
+CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
+                   const std::vector<std::pair<std::string, std::string>>& overrides,
+                   const std::string& where) {
+    std::unique_ptr<Scenario> study = registry.makeScenario("heavy-haul-study");
+    ParameterSet params(study->parameters());
+    params.set("axle_loads", formatValue(axleLoadT), where);
+    // The lowest speed is the study's static reference: 5 km/h before the benchmark speed.
+    params.set("speeds", "5," + formatValue(speedKmh), where);
+    for (const auto& kv : overrides) params.set(kv.first, kv.second, where);
+    for (const CaseSpec& c : study->cases(params))
+        if (!c.quasiStatic && c.speedKmh == speedKmh) return c;
+    throw std::runtime_error("heavy-haul-study returned no dynamic case at " + formatValue(speedKmh) +
+                             " km/h");
 }
 
 double median(std::vector<double> v) {

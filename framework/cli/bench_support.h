@@ -3,6 +3,7 @@
 // holding a JSON object of its figures.
 #pragma once
 
+#include "framework/api/case_spec.h"
 #include "framework/plugin/search_paths.h"
 
 #include <string>
@@ -12,7 +13,18 @@ namespace CLI {
 class App;
 }
 
+namespace trackbed {
+class Registry;
+}
+
 namespace trackbed::cli::bench {
+
+/// heavy-haul-study's own dynamic case (its probes, irregularity, output rate and step) for
+/// one axle load and speed, with the given overrides as `--set` values (e.g. {"cars", "4"}):
+/// the coupled benchmarks measure what the study runs and share its cached model.
+CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
+                   const std::vector<std::pair<std::string, std::string>>& overrides,
+                   const std::string& where);
 
 /// Peak resident set of this process (GiB), from getrusage (ru_maxrss, KiB on Linux).
 double peakRssGiB();
