@@ -195,6 +195,13 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     return j.dump();
 }
 
+double stepFittingOutput(double requested, double outputInterval) {
+    // 1e-9 relative absorbs the rounding of 1/rate; no user step is that close to a divisor.
+    const double perOutput = std::ceil(outputInterval / requested * (1 - 1e-9));
+    return perOutput * requested <= outputInterval * (1 + 1e-9) ? requested
+                                                                : outputInterval / perOutput;
+}
+
 CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& registry,
                    const ProgressCallback& progress) {
     CaseResult result;
@@ -242,6 +249,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         maxima.uz.assign(probes.size(), -1e300);
         long steps = 0;
         double simulated = 0.0;
+        double takenStep = 0.0; // set by the dynamic run only
         std::string method;
 
         CsvWriter histories(output.path("histories.csv"), probeHeader(probes));
@@ -300,7 +308,10 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             coupling->initialize(state);
 
             const double duration = travel / speed;
-            const double dt = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
+            const double outDt = 1.0 / spec.outputRateHz;
+            const double dt = stepFittingOutput(
+                spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep, outDt);
+            takenStep = dt;
             SimTK::RungeKutta3Integrator integ(system);
             integ.setFixedStepSize(dt);
             integ.setAllowInterpolation(false);
@@ -315,7 +326,6 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                 }
                 return h;
             }());
-            const double outDt = 1.0 / spec.outputRateHz;
             const long samples = static_cast<long>(std::ceil(duration / outDt));
             CouplingSample sample;
             Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(probes.size()));
@@ -371,7 +381,11 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             summary["track_model"].erase("track_contact_seconds");
             summary["track_model"].erase("force_evaluations");
         }
-        if (spec.timeStep > 0 || !spec.quasiStatic) summary["time_step_s"] = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
+        if (takenStep > 0) {
+            summary["time_step_s"] = takenStep;
+            const double requested = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
+            if (takenStep < requested) summary["time_step_requested_s"] = requested;
+        }
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");
         output.commit();

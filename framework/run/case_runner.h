@@ -34,6 +34,11 @@ using ProgressCallback = std::function<void(double fraction, double simulatedTim
 /// inputs differ instead of reusing it.
 std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHash);
 
+/// The integration step a case takes (s): `requested`, or the largest step below it that fits
+/// a whole number of times into the output interval `outputInterval` (the run stops on every
+/// output time, so a step that does not fit would be cut short before each one).
+double stepFittingOutput(double requested, double outputInterval);
+
 /// Runs one case; failures (bad input, numerical faults) are returned in CaseResult, not thrown.
 CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& registry,
                    const ProgressCallback& progress);
