@@ -27,8 +27,11 @@ double secondsSince(Clock::time_point t0) {
 // Bumped whenever the algorithm or the ReducedModel layout changes, so old caches miss.
 constexpr const char* reductionFormat = "trackbed-reduction-ldr-2";
 
-// Columns per sparse-times-dense product: bounds the temporaries to n × 256.
-constexpr Eigen::Index chunkColumns = 256;
+// Columns per sparse-times-dense product: bounds the temporaries to n × 64 (a Krylov block
+// has up to 200 columns; at 300 000 DOF each n × 200 temporary is 0.5 GB).
+constexpr Eigen::Index chunkColumns = 64;
+// Rows per block when a tall matrix is multiplied in place by a small one.
+constexpr Eigen::Index chunkRows = 4096;
 
 // The loaded DOFs in railDofIndex order: rail 0 nodes (uz, θy), then rail 1.
 std::vector<int> railLoadDofs(const FullModel& full) {
@@ -81,21 +84,36 @@ Eigen::MatrixXd selectRows(const Eigen::MatrixXd& X, const std::vector<int>& dof
 }
 
 // M-orthogonalises R against span(X0) (Gram G0 = X0ᵀ M X0, factor given) and against the
-// M-orthonormal blocks Z, one pass.
+// M-orthonormal blocks Z, one classical Gram–Schmidt pass. Each column is projected on its
+// own, so the work goes chunk by chunk of columns (temporaries n × chunkColumns).
 void orthogonalise(const SparseMatrix& M, const Eigen::MatrixXd& X0,
                    const Eigen::LLT<Eigen::MatrixXd>& g0Factor,
                    const std::vector<Eigen::MatrixXd>& Z, Eigen::MatrixXd& R) {
-    Eigen::MatrixXd MR(R.rows(), R.cols());
+    Eigen::MatrixXd MR;
     for (Eigen::Index c0 = 0; c0 < R.cols(); c0 += chunkColumns) {
         const Eigen::Index k = std::min(chunkColumns, R.cols() - c0);
-        MR.middleCols(c0, k).noalias() = M * R.middleCols(c0, k);
+        auto Rc = R.middleCols(c0, k);
+        MR.noalias() = M * Rc;
+        const Eigen::MatrixXd cx = g0Factor.solve(X0.transpose() * MR);
+        Rc.noalias() -= X0 * cx;
+        for (const Eigen::MatrixXd& z : Z) {
+            const Eigen::MatrixXd c = z.transpose() * MR;
+            Rc.noalias() -= z * c;
+        }
     }
-    const Eigen::MatrixXd c0 = g0Factor.solve(X0.transpose() * MR);
-    R.noalias() -= X0 * c0;
-    for (const Eigen::MatrixXd& z : Z) {
-        const Eigen::MatrixXd c = z.transpose() * MR;
-        R.noalias() -= z * c;
+}
+
+// R ← R W in place (W: R.cols() × k with k ≤ R.cols()), row block by row block, so no second
+// n-row matrix is held.
+void multiplyInPlace(Eigen::MatrixXd& R, const Eigen::MatrixXd& W) {
+    const Eigen::Index k = W.cols();
+    Eigen::MatrixXd rows;
+    for (Eigen::Index r0 = 0; r0 < R.rows(); r0 += chunkRows) {
+        const Eigen::Index h = std::min(chunkRows, R.rows() - r0);
+        rows.noalias() = R.middleRows(r0, h) * W;
+        R.block(r0, 0, h, k) = rows;
     }
+    R.conservativeResize(Eigen::NoChange, k);
 }
 
 // The DOFs where a sparse matrix has entries (its column support).
@@ -181,7 +199,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     t0 = Clock::now();
     Eigen::MatrixXd G0 = symmetric(gram(full.mass, X0, X0));
     const Eigen::VectorXd scale = G0.diagonal().cwiseSqrt().cwiseInverse();
-    X0 = X0 * scale.asDiagonal();
+    for (Eigen::Index j = 0; j < m0; ++j) X0.col(j) *= scale[j];
     G0 = symmetric(scale.asDiagonal() * G0 * scale.asDiagonal());
     // X0ᵀ K X0 = Xᵀ F (scaled): K's projection without a sparse product.
     const Eigen::MatrixXd K00 =
@@ -204,7 +222,11 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         if (ritz0.info() != Eigen::Success)
             throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
         const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, m0);
-        const Eigen::MatrixXd start0 = X0 * ritz0.eigenvectors().leftCols(b0);
+        // Work space of one block: R (n × block size) and chunk temporaries. The start of a
+        // block is the previous block, read where it is stored in Z (no copy).
+        Eigen::MatrixXd R, MS;
+        // start points into Z: no reallocation of Z while a block reads it.
+        Z.reserve(static_cast<size_t>(settings.krylovBlocks) * shifts.size());
         for (double fHz : shifts) {
             if (!(fHz >= 0.0) || !std::isfinite(fHz))
                 throw NumericalError("reduceModel: shift frequency " + formatValue(fHz) +
@@ -219,15 +241,17 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 stats.shiftFactorBytes = std::max(stats.shiftFactorBytes, shifted.factorBytes());
                 solver = &shifted;
             }
-            Eigen::MatrixXd start = start0;
+            Eigen::MatrixXd start0 = X0 * ritz0.eigenvectors().leftCols(b0);
+            const Eigen::MatrixXd* start = &start0;
             for (int block = 0; block < settings.krylovBlocks; ++block) {
-                Eigen::MatrixXd MS(n, start.cols());
-                for (Eigen::Index c0 = 0; c0 < start.cols(); c0 += chunkColumns) {
-                    const Eigen::Index k = std::min(chunkColumns, start.cols() - c0);
-                    MS.middleCols(c0, k).noalias() = full.mass * start.middleCols(c0, k);
+                R.resize(n, start->cols());
+                for (Eigen::Index c0 = 0; c0 < start->cols(); c0 += chunkColumns) {
+                    const Eigen::Index k = std::min(chunkColumns, start->cols() - c0);
+                    R.middleCols(c0, k).noalias() = full.mass * start->middleCols(c0, k);
                 }
-                Eigen::MatrixXd R;
-                solver->solveInto(MS, R);
+                if (block == 0) start0.resize(0, 0);
+                if (sigma > 0.0) MS = R; // kept for the residual check below
+                solver->solveInPlace(R);
                 if (sigma > 0.0) {
                     // No pivoting in the indefinite factor: check the residual of the solve.
                     const double res = (full.stiffness * R - sigma * (full.mass * R) - MS).norm();
@@ -240,7 +264,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 MS.resize(0, 0);
                 // Unit M-norm columns, so residual norms below are fractions of the original.
                 const Eigen::VectorXd norms = gram(full.mass, R, R).diagonal().cwiseSqrt();
-                R = R * norms.cwiseInverse().asDiagonal();
+                for (Eigen::Index j = 0; j < R.cols(); ++j) R.col(j) /= norms[j];
                 // Classical Gram–Schmidt twice is enough for orthogonality to round-off
                 // (Giraud, Langou, Rozložník 2005).
                 orthogonalise(full.mass, X0, g0Factor, Z, R);
@@ -258,8 +282,9 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 if (keep == 0) break;
                 const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
                 const Eigen::VectorXd sc = sigmaR.tail(keep).cwiseSqrt().cwiseInverse();
-                Eigen::MatrixXd Znew = R * (V * sc.asDiagonal());
-                R.resize(0, 0);
+                multiplyInPlace(R, V * sc.asDiagonal());
+                Eigen::MatrixXd Znew = std::move(R);
+                R = Eigen::MatrixXd();
                 // One more pass and a Cholesky-QR: the kept directions were small residuals,
                 // so restore orthogonality and unit M-norm to round-off.
                 orthogonalise(full.mass, X0, g0Factor, Z, Znew);
@@ -269,15 +294,16 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                     stats.deflatedVectors += static_cast<int>(Znew.cols());
                     break;
                 }
-                Znew = zz.matrixU().solve<Eigen::OnTheRight>(Znew);
+                zz.matrixU().solveInPlace<Eigen::OnTheRight>(Znew);
                 stats.krylovVectors += static_cast<int>(Znew.cols());
-                start = Znew;
                 Z.push_back(std::move(Znew));
+                start = &Z.back();
                 ++stats.krylovBlocksDone;
             }
         }
     }
     stats.krylovSeconds = secondsSince(t0);
+    kFactor = SparseCholesky(); // no more solves: release the factor before Rayleigh–Ritz
 
     // 3. Rayleigh–Ritz on [X0 | Z]. The Z blocks are M-orthonormal and M-orthogonal to X0
     //    to round-off (above), so the mass matrix is block diagonal [G0, I]; only K needs
@@ -301,14 +327,13 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
             // X0ᵀ K Z = (K X0)ᵀ Z = (F · scale)ᵀ Z: rows of Z at the loaded DOFs.
             Kr.block(0, m0 + zOffset[b], m0, zb.cols()) =
                 scale.asDiagonal() * selectRows(zb, loaded);
-            KZ.resize(n, zb.cols());
             for (Eigen::Index c0 = 0; c0 < zb.cols(); c0 += chunkColumns) {
                 const Eigen::Index k = std::min(chunkColumns, zb.cols() - c0);
-                KZ.middleCols(c0, k).noalias() = full.stiffness * zb.middleCols(c0, k);
+                KZ.noalias() = full.stiffness * zb.middleCols(c0, k);
+                for (size_t a = 0; a <= b; ++a)
+                    Kr.block(m0 + zOffset[a], m0 + zOffset[b] + c0, Z[a].cols(), k).noalias() =
+                        Z[a].transpose() * KZ;
             }
-            for (size_t a = 0; a <= b; ++a)
-                Kr.block(m0 + zOffset[a], m0 + zOffset[b], Z[a].cols(), zb.cols()).noalias() =
-                    Z[a].transpose() * KZ;
         }
         Kr = Eigen::MatrixXd(Kr.selfadjointView<Eigen::Upper>());
     }

@@ -15,7 +15,7 @@ namespace {
 // Right-hand sides per CHOLMOD call: large enough for level-3 BLAS in the supernodal
 // triangular solves (DESIGN.md: blocks of 200 cost 5–14 ms per load against 30–60 ms for
 // one), small enough that CHOLMOD's two n × k workspaces stay modest.
-constexpr Eigen::Index solveBlockColumns = 256;
+constexpr Eigen::Index solveBlockColumns = 64;
 } // namespace
 
 struct SparseCholesky::Impl {
@@ -182,6 +182,10 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const {
     solveInto(B, X);
     return X;
 }
+
+// Each column block is copied into CHOLMOD's own solution buffer before it is written back, so
+// the right-hand side and the result may be the same matrix.
+void SparseCholesky::solveInPlace(Eigen::MatrixXd& BX) const { solveInto(BX, BX); }
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
     Eigen::MatrixXd X;

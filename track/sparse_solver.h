@@ -51,6 +51,8 @@ public:
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
     /// X = A⁻¹ B written into X (resized); avoids a copy for large blocks.
     void solveInto(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
+    /// BX ← A⁻¹ BX in place (no second size() × k matrix is held).
+    void solveInPlace(Eigen::MatrixXd& BX) const;
 
     bool isFactorized() const;
     int size() const;

@@ -80,9 +80,11 @@ void runCoupled(const CoupledOptions& o) {
     j["steps"] = s["steps"];
     j["model_prepare_s"] = prepSeconds;
     if (s.contains("timing")) {
-        j["track_contact_s"] = s["timing"]["track_contact_s"];
-        j["vehicle_and_output_s"] = s["wall_time_s"].get<double>() - s["timing"]["track_contact_s"].get<double>();
-        j["rhs_evaluations"] = s["timing"]["force_evaluations"];
+        const auto& t = s["timing"];
+        j["rhs_evaluations"] = t["force_evaluations"];
+        j["track_contact_s"] = t["track_contact_s"];
+        for (const char* k : {"vehicle_s", "track_s", "contact_s", "probes_s", "output_s"})
+            if (t.contains(k)) j[k] = t[k];
     }
     j["dynamic_coordinates"] = s["track_model"]["dynamic_coordinates"];
     j["peak_rss_GiB"] = peakRssGiB();
@@ -91,6 +93,18 @@ void runCoupled(const CoupledOptions& o) {
     std::printf("  wall %.1f s for %.2f s simulated (ratio %.1f), %ld steps, peak RSS %.2f GiB\n",
                 j["wall_s"].get<double>(), j["simulated_s"].get<double>(),
                 j["wall_per_simulated"].get<double>(), j["steps"].get<long>(), peakRssGiB());
+    if (j.contains("vehicle_s")) {
+        const double wall = j["wall_s"].get<double>();
+        auto share = [&](const char* k) { return j.value(k, 0.0); };
+        std::printf("  %ld right-hand-side evaluations (%.0f us each); time split: vehicle %.1f s, "
+                    "track %.1f s, contact %.1f s, probes %.1f s, output %.1f s, other %.1f s\n",
+                    j["rhs_evaluations"].get<long>(),
+                    1e6 * (share("vehicle_s") + share("track_contact_s")) / j["rhs_evaluations"].get<double>(),
+                    share("vehicle_s"), share("track_s"), share("contact_s"), share("probes_s"),
+                    share("output_s"),
+                    wall - share("vehicle_s") - share("track_contact_s") - share("probes_s") -
+                        share("output_s"));
+    }
     std::printf("%s\n", j.dump().c_str());
 }
 

@@ -1,4 +1,5 @@
 #include "framework/run/case_runner.h"
+#include "framework/run/fixed_step_rk3.h"
 
 #include "common/input_error.h"
 #include "framework/api/track_coupling.h"
@@ -250,6 +251,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         long steps = 0;
         double simulated = 0.0;
         double takenStep = 0.0; // set by the dynamic run only
+        double probeSeconds = 0.0, outputSeconds = 0.0, integrationSeconds = 0.0;
         std::string method;
 
         CsvWriter histories(output.path("histories.csv"), probeHeader(probes));
@@ -312,11 +314,9 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             const double dt = stepFittingOutput(
                 spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep, outDt);
             takenStep = dt;
-            SimTK::RungeKutta3Integrator integ(system);
-            integ.setFixedStepSize(dt);
-            integ.setAllowInterpolation(false);
+            FixedStepRk3 integ(system, dt);
             integ.initialize(state);
-            method = "coupled dynamics, RungeKutta3 fixed step " + formatValue(dt) + " s";
+            method = "coupled dynamics, Runge-Kutta 3 (Kutta) fixed step " + formatValue(dt) + " s";
 
             CsvWriter wheelCsv(output.path("wheel_loads.csv"), [&] {
                 std::vector<std::string> h{"time_s"};
@@ -329,14 +329,20 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             const long samples = static_cast<long>(std::ceil(duration / outDt));
             CouplingSample sample;
             Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(probes.size()));
+            using Clock = std::chrono::steady_clock;
             for (long k = 1; k <= samples; ++k) {
                 const double t = std::min(k * outDt, duration);
+                const auto tStep = Clock::now();
                 integ.stepTo(t);
+                const auto tProbes = Clock::now();
+                integrationSeconds += std::chrono::duration<double>(tProbes - tStep).count();
                 const SimTK::State& s = integ.getState();
                 coupling->check(s);
                 coupling->sample(s, sample);
                 updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
                 for (size_t p = 0; p < probes.size(); ++p) azHistory(k - 1, p) = sample.probeAz[p];
+                const auto tOutput = Clock::now();
+                probeSeconds += std::chrono::duration<double>(tOutput - tProbes).count();
                 std::vector<double> row{t};
                 for (size_t p = 0; p < probes.size(); ++p) {
                     row.push_back(sample.probeSigmaZZ[p] / 1e3);
@@ -347,6 +353,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                 std::vector<double> wrow{t};
                 for (double f : sample.wheelLoads) wrow.push_back(f / 1e3);
                 wheelCsv.row(wrow);
+                outputSeconds += std::chrono::duration<double>(Clock::now() - tOutput).count();
                 if (progress && k % 50 == 0) progress(double(k) / samples, t);
             }
             simulated = duration;
@@ -379,6 +386,19 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             summary["timing"]["track_contact_s"] = summary["track_model"]["track_contact_seconds"];
             summary["timing"]["force_evaluations"] = summary["track_model"]["force_evaluations"];
             summary["track_model"].erase("track_contact_seconds");
+            if (summary["track_model"].contains("track_seconds")) {
+                const double trackS = summary["track_model"]["track_seconds"].get<double>();
+                const double both = summary["timing"]["track_contact_s"].get<double>();
+                summary["timing"]["track_s"] = trackS;
+                summary["timing"]["contact_s"] = both - trackS;
+                summary["track_model"].erase("track_seconds");
+            }
+            summary["timing"]["probes_s"] = probeSeconds;
+            summary["timing"]["output_s"] = outputSeconds;
+            // Integration minus the force element: Simbody's multibody work, the suspension,
+            // the integrator itself.
+            summary["timing"]["vehicle_s"] =
+                integrationSeconds - summary["timing"]["track_contact_s"].get<double>();
             summary["track_model"].erase("force_evaluations");
         }
         if (takenStep > 0) {

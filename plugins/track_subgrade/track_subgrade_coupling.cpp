@@ -210,6 +210,7 @@ std::string TrackSubgradeCoupling::modelSummaryJson() const {
       << "}, \"method\": \"" << rm.method << "\", \"origin\": \"" << origin_ << "\"";
     if (force_) {
         j << ", \"track_contact_seconds\": " << force_->calcForceSeconds()
+          << ", \"track_seconds\": " << force_->trackSeconds()
           << ", \"force_evaluations\": " << force_->calcForceCalls();
     }
     j << "}";

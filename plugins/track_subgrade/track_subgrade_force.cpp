@@ -142,6 +142,7 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     }
 
     // 4. Generalized forces on the track: a downward force s_j P_j on rail at x_j.
+    const auto trackStart = std::chrono::steady_clock::now();
     e.generalizedDynamic = Eigen::VectorXd::Zero(nd_);
     if (forOutput) e.railLoads = Eigen::VectorXd::Zero(rm.railDofCount());
     for (int j : onModel) {
@@ -166,6 +167,9 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         e.ad = e.generalizedDynamic - e.dampingForceSingle.cast<double>() -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     }
+    if (!forOutput)
+        trackSeconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - trackStart).count();
     // Equivalent track: m ẅ + c ẇ + k w = −(1 − s) P.
     e.eqAcceleration.assign(nw, 0.0);
     const EquivalentTrack& eq = ct.equivalent;

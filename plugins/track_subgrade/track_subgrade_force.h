@@ -77,6 +77,9 @@ public:
     SimTK::SubsystemIndex subsystem() const { return subsystem_; }
     /// Wall time spent in calcForce (track and contact) and the number of calls so far.
     double calcForceSeconds() const { return calcForceSeconds_; }
+    /// The track's share of calcForceSeconds(): generalized forces and the reduced model's
+    /// accelerations (steps 4–5 of evaluate); the rest is contact.
+    double trackSeconds() const { return trackSeconds_; }
     long calcForceCalls() const { return calcForceCalls_; }
 
 private:
@@ -92,6 +95,7 @@ private:
     mutable Eigen::VectorXd warmLoads_;
     mutable ContactEvaluation scratch_;
     mutable double calcForceSeconds_ = 0.0;
+    mutable double trackSeconds_ = 0.0;
     mutable long calcForceCalls_ = 0;
 };
 
