@@ -6,6 +6,7 @@
 #include "plugins/track_subgrade/reduced_model_source.h"
 #include "vehicles/train_model.h"
 
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -100,11 +101,11 @@ void TrackSubgradeCoupling::initialize(SimTK::State& state) const {
 
 void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
     // The run loop checks, then samples, the same state: reuse check()'s evaluation.
-    if (lastSampleTime_ != state.getTime()) {
-        force_->evaluate(state, lastSample_, true);
+    if (lastSampleTime_ != state.getTime() || !current_) {
+        current_ = &force_->evaluationFor(state, lastSample_);
         lastSampleTime_ = state.getTime();
     }
-    const ContactEvaluation& e = lastSample_;
+    const ContactEvaluation& e = *current_;
     const auto& rm = *track_->reduced;
     const int nd = track_->dynamicCount;
     const Eigen::VectorXd sigma =
@@ -126,17 +127,19 @@ void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& ou
 }
 
 void TrackSubgradeCoupling::check(const SimTK::State& state) const {
-    const SimTK::Vector& z = state.getZ(force_->subsystem());
-    for (int i = 0; i < z.size(); ++i) {
+    const SimTK::Vector& zAll = state.getZ(force_->subsystem());
+    assert(zAll.hasContiguousData()); // Simbody's Z is one contiguous block per subsystem
+    const double* z = zAll.getContiguousScalarData();
+    for (int i = 0; i < zAll.size(); ++i) {
         if (!std::isfinite(z[i])) {
             std::ostringstream msg;
             msg << "track state is not finite at t = " << state.getTime() << " s";
             throw NumericalError(msg.str());
         }
     }
-    force_->evaluate(state, lastSample_, true);
+    current_ = &force_->evaluationFor(state, lastSample_);
     lastSampleTime_ = state.getTime();
-    const ContactEvaluation& e = lastSample_;
+    const ContactEvaluation& e = *current_;
     std::vector<double>& lostSince = lostContactSince_;
     lostSince.resize(e.load.size(), -1.0);
     for (size_t j = 0; j < e.load.size(); ++j) {

@@ -43,7 +43,8 @@ private:
     /// Per wheel: the time its contact was lost (−1 while in contact); check() updates it.
     mutable std::vector<double> lostContactSince_;
     /// The evaluation of the last check(), and its time (sample() reuses it).
-    mutable ContactEvaluation lastSample_;
+    mutable ContactEvaluation lastSample_;          ///< used when the force's own cannot be
+    mutable const ContactEvaluation* current_ = nullptr; ///< the evaluation of the sampled state
     mutable double lastSampleTime_ = -1.0;
 };
 

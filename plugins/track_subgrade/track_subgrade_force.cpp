@@ -167,9 +167,8 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         e.ad = e.generalizedDynamic - e.dampingForceSingle.cast<double>() -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     }
-    if (!forOutput)
-        trackSeconds_ +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - trackStart).count();
+    e.trackSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - trackStart).count();
     // Equivalent track: m ẅ + c ẇ + k w = −(1 − s) P.
     e.eqAcceleration.assign(nw, 0.0);
     const EquivalentTrack& eq = ct.equivalent;
@@ -186,7 +185,10 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
     const auto start = std::chrono::steady_clock::now();
     ContactEvaluation& e = scratch_;
-    evaluate(state, e);
+    // With the rail loads (a few adds per wheel), so that the probes can reuse it.
+    lastForceValid_ = false;
+    evaluate(state, e, true);
+    trackSeconds_ += e.trackSeconds;
     const int nw = wheelCount();
     for (int j = 0; j < nw; ++j) {
         if (!std::isfinite(e.load[j])) {
@@ -220,8 +222,26 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
         zdot[2 * nd_ + j] = z[2 * nd_ + nw + j];
         zdot[2 * nd_ + nw + j] = e.eqAcceleration[j];
     }
+    const SimTK::Vector& y = state.getY();
+    if (y.hasContiguousData()) {
+        lastForceY_ = Eigen::Map<const Eigen::VectorXd>(y.getContiguousScalarData(), y.size());
+        lastForceTime_ = state.getTime();
+        lastForceValid_ = true;
+    }
     calcForceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++calcForceCalls_;
+}
+
+const ContactEvaluation& TrackSubgradeForce::evaluationFor(const SimTK::State& state,
+                                                           ContactEvaluation& spare) const {
+    const SimTK::Vector& y = state.getY();
+    if (lastForceValid_ && state.getTime() == lastForceTime_ && y.hasContiguousData() &&
+        y.size() == lastForceY_.size() &&
+        std::equal(lastForceY_.data(), lastForceY_.data() + lastForceY_.size(),
+                   y.getContiguousScalarData()))
+        return scratch_;
+    evaluate(state, spare, true);
+    return spare;
 }
 
 } // namespace trackbed::track_subgrade

@@ -47,6 +47,7 @@ struct ContactEvaluation {
     std::vector<std::array<double, 4>> weights;
     Eigen::VectorXd freeCompression, contactConstant, coupledLoads, coupledDeflection;
     Eigen::MatrixXd compliance;  ///< among the wheels on the model only (m × m)
+    double trackSeconds = 0.0;   ///< wall time of steps 4–5 (the track's share) in this call
 };
 
 class TrackSubgradeForce : public SimTK::Force::Custom::Implementation {
@@ -67,6 +68,11 @@ public:
     /// apart from the solver's warm start). `forOutput`: also the quasi-static generalized
     /// loads, which only the probe recovery needs.
     void evaluate(const SimTK::State& state, ContactEvaluation& out, bool forOutput = false) const;
+
+    /// The evaluation (with the rail loads) of exactly this state: the one the last calcForce
+    /// made if that was for the same time and state vector y (the integrator's last
+    /// evaluation is of the state it returns), otherwise a new one written into `spare`.
+    const ContactEvaluation& evaluationFor(const SimTK::State& state, ContactEvaluation& spare) const;
 
     int wheelCount() const { return static_cast<int>(wheels_.size()); }
     const std::vector<WheelContact>& wheels() const { return wheels_; }
@@ -96,6 +102,9 @@ private:
     mutable ContactEvaluation scratch_;
     mutable double calcForceSeconds_ = 0.0;
     mutable double trackSeconds_ = 0.0;
+    mutable double lastForceTime_ = -1.0; ///< time and y of the state scratch_ was made for
+    mutable Eigen::VectorXd lastForceY_;
+    mutable bool lastForceValid_ = false;
     mutable long calcForceCalls_ = 0;
 };
 
