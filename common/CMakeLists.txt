@@ -1,6 +1,8 @@
-# trackbed_common: input errors and the checked TOML reader shared by every library.
+# trackbed_common: input errors, the UTF-8 check and the checked TOML reader shared by every
+# library.
 add_library(trackbed_common STATIC
   input_error.cpp
+  text_encoding.cpp
   toml_input.cpp)
 target_include_directories(trackbed_common PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -1,6 +1,7 @@
 #include "vehicles/vehicle_description.h"
 
 #include "common/input_error.h"
+#include "common/text_encoding.h"
 #include "vehicles/urdf_rail_tags.h"
 
 #include <urdf_parser/urdf_parser.h>
@@ -91,6 +92,8 @@ const char* toString(VehicleType type) { return type == VehicleType::Motor ? "mo
 VehicleDescription loadVehicle(const std::string& path) { return parseVehicle(readText(path), path); }
 
 VehicleDescription parseVehicle(const std::string& urdfText, const std::string& file) {
+    // Before either XML parser (TinyXML reads past the end of a truncated UTF-8 sequence).
+    checkUtf8Text(urdfText, file);
     const detail::RailTags tags = detail::readRailTags(urdfText, file);
     Context ctx{file, &tags};
 

@@ -1,5 +1,6 @@
 #include "framework/run/case_output.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -64,8 +65,17 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
-    for (size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
-    out_ << '\n';
+    // std::to_chars with precision 9 writes what printf's %.9g (the stream's precision(9))
+    // writes, without the stream's per-value formatting machinery.
+    line_.clear();
+    char buf[32];
+    for (size_t i = 0; i < values.size(); ++i) {
+        if (i) line_.push_back(',');
+        const auto r = std::to_chars(buf, buf + sizeof buf, values[i], std::chars_format::general, 9);
+        line_.append(buf, r.ptr);
+    }
+    line_.push_back('\n');
+    out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }
 
 void CsvWriter::close() {

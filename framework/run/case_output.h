@@ -43,6 +43,7 @@ public:
 private:
     std::ofstream out_;
     size_t columns_;
+    std::string line_; ///< one formatted row (reused)
 };
 
 } // namespace trackbed

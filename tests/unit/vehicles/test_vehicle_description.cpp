@@ -163,3 +163,25 @@ TEST(Consist, ReadsATomlFileAndRejectsUnknownKeys) {
     }
     EXPECT_THROW(tv::loadConsist((dir / "bad.toml").string()), trackbed::InputError);
 }
+
+// The XML parser would read past the end of a truncated UTF-8 sequence (fuzz finding:
+// fuzz/regressions/fuzz_vehicle_urdf): the text is checked before it is parsed.
+TEST(VehicleDescription, RefusesTextThatIsNotUtf8) {
+    const std::string text = wagon25();
+    // A lead byte with nothing after it at the very end.
+    expectRefused(text + "\xd9", {"byte 0xD9", "UTF-8"});
+    // A stray continuation byte on line 3, column 2 of a comment.
+    const size_t line3 = text.find('\n', text.find('\n') + 1) + 1;
+    std::string bad = text;
+    bad.insert(line3 + 1, "\x80");
+    expectRefused(bad, {"broken.urdf:3", "column 2", "byte 0x80"});
+    // An overlong encoding of '/' and a NUL byte.
+    expectRefused(replaceFirst(text, "<robot", "<robot \xc0\xaf"), {"byte 0xC0"});
+    expectRefused(replaceFirst(text, "<robot", std::string("<robot \0", 8)), {"byte 0x00", "NUL"});
+}
+
+TEST(VehicleDescription, AcceptsUtf8InComments) {
+    // Two-, three- and four-byte sequences (é, €, 𝜎) in a comment are ordinary text.
+    const std::string text = replaceFirst(wagon25(), "<robot", "<!-- \xc3\xa9 \xe2\x82\xac \xf0\x9d\x9c\x8e -->\n<robot");
+    EXPECT_NO_THROW(tv::parseVehicle(text, "commented.urdf"));
+}
