@@ -20,6 +20,13 @@ std::string trim(const std::string& s) {
     return s.substr(b, e - b + 1);
 }
 
+// A profile coordinate, lateral or vertical: real wheel and rail profiles span a few
+// centimetres to ~0.15 m (flange included); ±0.5 m keeps every spline term finite.
+constexpr double kMaxCoordinate = 0.5;
+// Closest spacing of two profile points: 0.1 µm is far below any measured profile's
+// resolution and bounds the spline's divided differences.
+constexpr double kMinSpacing = 1e-7;
+
 double parseNumber(const std::string& text, const std::string& file, int line, const std::string& column) {
     const std::string t = trim(text);
     char* end = nullptr;
@@ -27,6 +34,9 @@ double parseNumber(const std::string& text, const std::string& file, int line, c
     const double v = std::strtod(t.c_str(), &end);
     if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v))
         throw InputError({file, line, column}, "\"" + t + "\"", "a number in metres");
+    if (std::abs(v) > kMaxCoordinate)
+        throw InputError({file, line, column}, formatValue(v),
+                         "a profile coordinate within ±" + formatValue(kMaxCoordinate) + " m");
     return v;
 }
 
@@ -58,9 +68,10 @@ ProfileCurve ProfileCurve::readCsv(const std::string& path, const std::string& v
         }
         const double yi = parseNumber(a, path, line, "y_m");
         const double vi = parseNumber(b, path, line, valueColumn);
-        if (!y.empty() && !(yi > y.back()))
+        if (!y.empty() && !(yi >= y.back() + kMinSpacing))
             throw InputError({path, line, "y_m"}, formatValue(yi),
-                             "a lateral coordinate strictly increasing: greater than " +
+                             "a lateral coordinate strictly increasing: at least " +
+                                 formatValue(kMinSpacing) + " m greater than " +
                                  formatValue(y.back()) + " on line " + std::to_string(previousLine));
         y.push_back(yi);
         v.push_back(vi);

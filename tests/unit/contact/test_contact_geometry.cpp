@@ -42,6 +42,37 @@ TEST(ProfileCurve, NonMonotonicCoordinateNamesFileAndLine) {
     EXPECT_THROW(ProfileCurve::readCsv(profilePath("no_such_profile.csv"), "z_m"), trackbed::InputError);
 }
 
+// Fuzz finding (fuzz/regressions/fuzz_profile_csv): a finite but huge coordinate (-3.8e305)
+// or two nearly coincident points overflowed the spline to inf/NaN; both are refused.
+TEST(ProfileCurve, RefusesCoordinatesBeyondHalfAMetreAndCoincidentPoints) {
+    auto message = [](const std::string& name, const std::string& text) {
+        try {
+            ProfileCurve::readCsv(writeTemp(name, text), "z_m");
+        } catch (const trackbed::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    const std::string huge =
+        message("contact_huge.csv", "y_m,z_m\n0,0\n1e-3,-3.76e305\n2e-3,0\n3e-3,0\n");
+    EXPECT_NE(huge.find(":3: z_m = -3.76e+305: expected a profile coordinate within ±0.5 m"),
+              std::string::npos) << huge;
+    const std::string wide = message("contact_wide.csv", "y_m,z_m\n-0.6,0\n0,0\n1e-3,0\n2e-3,0\n");
+    EXPECT_NE(wide.find(":2: y_m = -0.6"), std::string::npos) << wide;
+    const std::string close =
+        message("contact_close.csv", "y_m,z_m\n0,0\n1e-3,0\n1.00000001e-3,0\n2e-3,0\n3e-3,0\n");
+    EXPECT_NE(close.find(":4: y_m"), std::string::npos) << close;
+    EXPECT_NE(close.find("at least 1e-07 m greater than 0.001"), std::string::npos) << close;
+    // Just inside both limits: accepted, and the spline stays finite.
+    const auto p = ProfileCurve::readCsv(
+        writeTemp("contact_limits.csv", "y_m,z_m\n-0.5,0.5\n-0.4999998,-0.5\n0,0\n0.5,0.5\n"), "z_m");
+    for (double y : p.points()) {
+        EXPECT_TRUE(std::isfinite(p.value(y)));
+        EXPECT_TRUE(std::isfinite(p.slope(y)));
+        EXPECT_TRUE(std::isfinite(p.secondDerivative(y)));
+    }
+}
+
 TEST(ProfileCurve, SplineReproducesACircle) {
     // Points of an R300 arc every 0.25 mm: a natural cubic spline recovers value, slope and
     // curvature to O(h²/R²)-type errors far inside the ends; 1e-3 relative on the curvature
