@@ -27,9 +27,9 @@ double secondsSince(Clock::time_point t0) {
 // Bumped whenever the algorithm or the ReducedModel layout changes, so old caches miss.
 constexpr const char* reductionFormat = "trackbed-reduction-ldr-2";
 
-// Columns per sparse-times-dense product: bounds the temporaries to n × 64 (a Krylov block
+// Columns per sparse-times-dense product: bounds the temporaries to n × 32 (a Krylov block
 // has up to 200 columns; at 300 000 DOF each n × 200 temporary is 0.5 GB).
-constexpr Eigen::Index chunkColumns = 64;
+constexpr Eigen::Index chunkColumns = 32;
 // Rows per block when a tall matrix is multiplied in place by a small one.
 constexpr Eigen::Index chunkRows = 4096;
 
@@ -241,15 +241,23 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 stats.shiftFactorBytes = std::max(stats.shiftFactorBytes, shifted.factorBytes());
                 solver = &shifted;
             }
-            Eigen::MatrixXd start0 = X0 * ritz0.eigenvectors().leftCols(b0);
-            const Eigen::MatrixXd* start = &start0;
+            // The first block starts from X0 V (V: the lowest Ritz vectors of the static
+            // block), formed chunk by chunk inside M X0 V, never as a whole n × b0 matrix.
+            const Eigen::MatrixXd V0 = ritz0.eigenvectors().leftCols(b0);
+            const Eigen::MatrixXd* start = nullptr;
             for (int block = 0; block < settings.krylovBlocks; ++block) {
-                R.resize(n, start->cols());
-                for (Eigen::Index c0 = 0; c0 < start->cols(); c0 += chunkColumns) {
-                    const Eigen::Index k = std::min(chunkColumns, start->cols() - c0);
-                    R.middleCols(c0, k).noalias() = full.mass * start->middleCols(c0, k);
+                const Eigen::Index cols = start ? start->cols() : b0;
+                R.resize(n, cols);
+                Eigen::MatrixXd S;
+                for (Eigen::Index c0 = 0; c0 < cols; c0 += chunkColumns) {
+                    const Eigen::Index k = std::min(chunkColumns, cols - c0);
+                    if (start) {
+                        R.middleCols(c0, k).noalias() = full.mass * start->middleCols(c0, k);
+                    } else {
+                        S.noalias() = X0 * V0.middleCols(c0, k);
+                        R.middleCols(c0, k).noalias() = full.mass * S;
+                    }
                 }
-                if (block == 0) start0.resize(0, 0);
                 if (sigma > 0.0) MS = R; // kept for the residual check below
                 solver->solveInPlace(R);
                 if (sigma > 0.0) {

@@ -15,7 +15,7 @@ namespace {
 // Right-hand sides per CHOLMOD call: large enough for level-3 BLAS in the supernodal
 // triangular solves (DESIGN.md: blocks of 200 cost 5–14 ms per load against 30–60 ms for
 // one), small enough that CHOLMOD's two n × k workspaces stay modest.
-constexpr Eigen::Index solveBlockColumns = 64;
+constexpr Eigen::Index solveBlockColumns = 32;
 } // namespace
 
 struct SparseCholesky::Impl {
