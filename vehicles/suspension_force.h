@@ -27,7 +27,7 @@ struct SuspensionElement {
 
 class SuspensionForce : public SimTK::Force::Custom::Implementation {
 public:
-    explicit SuspensionForce(std::vector<SuspensionElement> elements) : elements_(std::move(elements)) {}
+    explicit SuspensionForce(std::vector<SuspensionElement> elements);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
@@ -37,7 +37,15 @@ public:
     const std::vector<SuspensionElement>& getElements() const { return elements_; }
 
 private:
+    // Each body's pose and velocity are read once per evaluation (slots), and station
+    // positions, velocities and forces computed from them: Simbody's per-station helpers
+    // (findStationLocationInGround, applyForceToBodyPoint, …) look the body up each time,
+    // six lookups per element.
     std::vector<SuspensionElement> elements_;
+    std::vector<SimTK::MobilizedBody> bodies_;      ///< the distinct bodies of the elements
+    std::vector<std::pair<int, int>> slots_;       ///< per element: parent, child slot
+    mutable std::vector<SimTK::Transform> pose_;   ///< X_GB per slot (work space)
+    mutable std::vector<SimTK::SpatialVec> velocity_; ///< V_GB per slot (work space)
 };
 
 } // namespace trackbed::vehicles

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace trackbed::track_subgrade {
 
@@ -18,7 +19,11 @@ TrackSubgradeForce::TrackSubgradeForce(const SimTK::GeneralForceSubsystem& force
                                        std::vector<WheelsetCreepModel> creep, double speed)
     : subsystem_(forces.getMySubsystemIndex()), track_(std::move(track)),
       wheels_(std::move(wheels)), irregularity_(std::move(irregularity)), creep_(std::move(creep)),
-      speed_(speed), nd_(track_->dynamicCount) {}
+      speed_(speed), nd_(track_->dynamicCount) {
+    // calcForce applies every wheel's load through its wheelset's creep model entry.
+    if (creep_.size() * 2 != wheels_.size())
+        throw std::logic_error("TrackSubgradeForce: one creep model per wheelset (two wheels) expected");
+}
 
 void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
     SimTK::Vector z(zSize(), 0.0);
@@ -197,19 +202,22 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
                 << " s, x = " << e.x[j] << " m";
             throw NumericalError(msg.str());
         }
-        if (e.load[j] == 0.0) continue;
-        wheels_[j].body.applyForceToBodyPoint(state, wheels_[j].station,
-                                              SimTK::Vec3(0, 0, e.load[j]), bodyForces);
     }
-    // Creep forces, wheelset by wheelset (wheels 2i left, 2i+1 right).
+    // Normal loads and creep forces, wheelset by wheelset (wheels 2i left, 2i+1 right), each
+    // wheel's as one spatial force on its wheelset: torque (R s) × f + creep moment about the
+    // body origin, force f (what applyForceToBodyPoint + applyBodyTorque would add, with one
+    // body lookup per wheelset instead of six).
     for (size_t i = 0; i < creep_.size(); ++i) {
         const WheelContact& left = wheels_[2 * i];
         const WheelsetCreepForces c = calcWheelsetCreepForces(creep_[i], left.body, state, speed_,
                                                               e.load[2 * i], e.load[2 * i + 1]);
+        const SimTK::Rotation& R = left.body.getBodyRotation(state);
+        SimTK::SpatialVec& F = bodyForces[left.body.getMobilizedBodyIndex()];
         for (int s = 0; s < 2; ++s) {
             const WheelContact& w = wheels_[2 * i + s];
-            w.body.applyForceToBodyPoint(state, w.station, c.force[s], bodyForces);
-            w.body.applyBodyTorque(state, c.moment[s], bodyForces);
+            assert(w.body.getMobilizedBodyIndex() == left.body.getMobilizedBodyIndex());
+            const SimTK::Vec3 f = SimTK::Vec3(0, 0, e.load[2 * i + s]) + c.force[s];
+            F += SimTK::SpatialVec((R * w.station) % f + c.moment[s], f);
         }
     }
     SimTK::Vector& zdotAll = state.updZDot(subsystem_);
