@@ -33,6 +33,25 @@ constexpr Eigen::Index chunkColumns = 32;
 // Rows per block when a tall matrix is multiplied in place by a small one.
 constexpr Eigen::Index chunkRows = 4096;
 
+// Eigen sizes the packing buffers of its dense products from the CPU's cache sizes; with a
+// very large shared L3 (the virtual machines here report 480 MiB) a product with 300 000 rows
+// packs about 0.5 GB at a time, which showed as 1.25 GB peaks of resident memory in the 81 m
+// model's build. The products here are bandwidth-bound, so the L3 used for blocking is capped
+// at 32 MiB while a reduction runs (and restored afterwards).
+class ProductCacheCap {
+public:
+    ProductCacheCap()
+        : l1_(Eigen::l1CacheSize()), l2_(Eigen::l2CacheSize()), l3_(Eigen::l3CacheSize()) {
+        Eigen::setCpuCacheSizes(l1_, l2_, std::min<std::ptrdiff_t>(l3_, 32l << 20));
+    }
+    ~ProductCacheCap() { Eigen::setCpuCacheSizes(l1_, l2_, l3_); }
+    ProductCacheCap(const ProductCacheCap&) = delete;
+    ProductCacheCap& operator=(const ProductCacheCap&) = delete;
+
+private:
+    std::ptrdiff_t l1_, l2_, l3_;
+};
+
 // The loaded DOFs in railDofIndex order: rail 0 nodes (uz, θy), then rail 1.
 std::vector<int> railLoadDofs(const FullModel& full) {
     std::vector<int> dofs;
@@ -163,6 +182,7 @@ std::string reductionHash(const FullModel& full, const ReductionSettings& settin
 ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings,
                          ReductionStatistics* statistics) {
     const auto tStart = Clock::now();
+    const ProductCacheCap cacheCap;
     ReductionStatistics stats;
     const Eigen::Index n = full.dofCount;
     if (full.stiffness.rows() != n || full.mass.rows() != n)
