@@ -52,6 +52,11 @@ void FixedStepRk3::initialize(const SimTK::State& initial) {
     f1_.resize(ny);
     f2_.resize(ny);
     work_.resize(ny);
+    settleStepState();
+    steps_ = 0;
+}
+
+void FixedStepRk3::settleStepState() {
     system_.realize(state_, SimTK::Stage::Time);
     system_.getMatterSubsystem().normalizeQuaternions(state_);
     system_.prescribe(state_);
@@ -59,7 +64,6 @@ void FixedStepRk3::initialize(const SimTK::State& initial) {
     ++evaluations_;
     readY(y0_);
     readYDot(f0_);
-    steps_ = 0;
 }
 
 void FixedStepRk3::setState(double t, const Eigen::VectorXd& y) {
@@ -108,16 +112,8 @@ void FixedStepRk3::stepTo(double t) {
                 << " s (step " << h << " s; is the time step too large?)";
             throw NumericalError(msg.str());
         }
-        // The new state: quaternions normalized, prescribed motion applied, its derivative
-        // is the next step's f0.
         setState(t0 + h, work_);
-        system_.realize(state_, SimTK::Stage::Time);
-        system_.getMatterSubsystem().normalizeQuaternions(state_);
-        system_.prescribe(state_);
-        system_.realize(state_, SimTK::Stage::Acceleration);
-        ++evaluations_;
-        readY(y0_);
-        readYDot(f0_);
+        settleStepState();
         ++steps_;
     }
 }

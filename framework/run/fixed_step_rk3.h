@@ -47,6 +47,9 @@ private:
     void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f);
     /// Copies y into state_ (q, u, z) at time t.
     void setState(double t, const Eigen::VectorXd& y);
+    /// At the start and after each step: normalizes quaternions, applies prescribed motion,
+    /// realizes state_ through Acceleration and takes its y and ẏ as y0, f0.
+    void settleStepState();
     /// Reads state_'s y and ẏ (state_ realized through Acceleration).
     void readY(Eigen::VectorXd& y) const;
     void readYDot(Eigen::VectorXd& f) const;
