@@ -33,25 +33,6 @@ constexpr Eigen::Index chunkColumns = 32;
 // Rows per block when a tall matrix is multiplied in place by a small one.
 constexpr Eigen::Index chunkRows = 4096;
 
-// Eigen sizes the packing buffers of its dense products from the CPU's cache sizes; with a
-// very large shared L3 (the virtual machines here report 480 MiB) a product with 300 000 rows
-// packs about 0.5 GB at a time, which showed as 1.25 GB peaks of resident memory in the 81 m
-// model's build. The products here are bandwidth-bound, so the L3 used for blocking is capped
-// at 32 MiB while a reduction runs (and restored afterwards).
-class ProductCacheCap {
-public:
-    ProductCacheCap()
-        : l1_(Eigen::l1CacheSize()), l2_(Eigen::l2CacheSize()), l3_(Eigen::l3CacheSize()) {
-        Eigen::setCpuCacheSizes(l1_, l2_, std::min<std::ptrdiff_t>(l3_, 32l << 20));
-    }
-    ~ProductCacheCap() { Eigen::setCpuCacheSizes(l1_, l2_, l3_); }
-    ProductCacheCap(const ProductCacheCap&) = delete;
-    ProductCacheCap& operator=(const ProductCacheCap&) = delete;
-
-private:
-    std::ptrdiff_t l1_, l2_, l3_;
-};
-
 // The loaded DOFs in railDofIndex order: rail 0 nodes (uz, θy), then rail 1.
 std::vector<int> railLoadDofs(const FullModel& full) {
     std::vector<int> dofs;
@@ -102,6 +83,25 @@ Eigen::MatrixXd selectRows(const Eigen::MatrixXd& X, const std::vector<int>& dof
     return out;
 }
 
+// dst −= A B (or dst = A B) for a tall A (n rows) and a small B, row block by row block:
+// Eigen's product packs a large part of a tall left operand at once (measured: half of a
+// 150 000 × 1 084 matrix, 0.65 GB, for a 32-column B); by blocks of rows it packs at most
+// one block, as fast (2.6 s against 3.2 s there).
+template <typename Dst>
+void subtractTallProduct(Dst&& dst, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+    for (Eigen::Index r0 = 0; r0 < A.rows(); r0 += chunkRows) {
+        const Eigen::Index h = std::min(chunkRows, A.rows() - r0);
+        dst.middleRows(r0, h).noalias() -= A.middleRows(r0, h) * B;
+    }
+}
+template <typename Dst>
+void assignTallProduct(Dst&& dst, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+    for (Eigen::Index r0 = 0; r0 < A.rows(); r0 += chunkRows) {
+        const Eigen::Index h = std::min(chunkRows, A.rows() - r0);
+        dst.middleRows(r0, h).noalias() = A.middleRows(r0, h) * B;
+    }
+}
+
 // M-orthogonalises R against span(X0) (Gram G0 = X0ᵀ M X0, factor given) and against the
 // M-orthonormal blocks Z, one classical Gram–Schmidt pass. Each column is projected on its
 // own, so the work goes chunk by chunk of columns (temporaries n × chunkColumns).
@@ -114,10 +114,10 @@ void orthogonalise(const SparseMatrix& M, const Eigen::MatrixXd& X0,
         auto Rc = R.middleCols(c0, k);
         MR.noalias() = M * Rc;
         const Eigen::MatrixXd cx = g0Factor.solve(X0.transpose() * MR);
-        Rc.noalias() -= X0 * cx;
+        subtractTallProduct(Rc, X0, cx);
         for (const Eigen::MatrixXd& z : Z) {
             const Eigen::MatrixXd c = z.transpose() * MR;
-            Rc.noalias() -= z * c;
+            subtractTallProduct(Rc, z, c);
         }
     }
 }
@@ -182,7 +182,6 @@ std::string reductionHash(const FullModel& full, const ReductionSettings& settin
 ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings,
                          ReductionStatistics* statistics) {
     const auto tStart = Clock::now();
-    const ProductCacheCap cacheCap;
     ReductionStatistics stats;
     const Eigen::Index n = full.dofCount;
     if (full.stiffness.rows() != n || full.mass.rows() != n)
@@ -274,7 +273,8 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                     if (start) {
                         R.middleCols(c0, k).noalias() = full.mass * start->middleCols(c0, k);
                     } else {
-                        S.noalias() = X0 * V0.middleCols(c0, k);
+                        S.resize(n, k);
+                        assignTallProduct(S, X0, V0.middleCols(c0, k));
                         R.middleCols(c0, k).noalias() = full.mass * S;
                     }
                 }
