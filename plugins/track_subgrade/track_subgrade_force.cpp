@@ -230,24 +230,15 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
         zdot[2 * nd_ + j] = z[2 * nd_ + nw + j];
         zdot[2 * nd_ + nw + j] = e.eqAcceleration[j];
     }
-    const SimTK::Vector& y = state.getY();
-    if (y.hasContiguousData()) {
-        lastForceY_ = Eigen::Map<const Eigen::VectorXd>(y.getContiguousScalarData(), y.size());
-        lastForceTime_ = state.getTime();
-        lastForceValid_ = true;
-    }
+    lastForce_ = StateStamp::of(state);
+    lastForceValid_ = true;
     calcForceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++calcForceCalls_;
 }
 
 const ContactEvaluation& TrackSubgradeForce::evaluationFor(const SimTK::State& state,
                                                            ContactEvaluation& spare) const {
-    const SimTK::Vector& y = state.getY();
-    if (lastForceValid_ && state.getTime() == lastForceTime_ && y.hasContiguousData() &&
-        y.size() == lastForceY_.size() &&
-        std::equal(lastForceY_.data(), lastForceY_.data() + lastForceY_.size(),
-                   y.getContiguousScalarData()))
-        return scratch_;
+    if (lastForceValid_ && lastForce_ == StateStamp::of(state)) return scratch_;
     evaluate(state, spare, true);
     return spare;
 }

@@ -70,7 +70,7 @@ public:
     void evaluate(const SimTK::State& state, ContactEvaluation& out, bool forOutput = false) const;
 
     /// The evaluation (with the rail loads) of exactly this state: the one the last calcForce
-    /// made if that was for the same time and state vector y (the integrator's last
+    /// made if that was for the same State, time and q, u, z versions (the integrator's last
     /// evaluation is of the state it returns), otherwise a new one written into `spare`.
     const ContactEvaluation& evaluationFor(const SimTK::State& state, ContactEvaluation& spare) const;
 
@@ -102,8 +102,21 @@ private:
     mutable ContactEvaluation scratch_;
     mutable double calcForceSeconds_ = 0.0;
     mutable double trackSeconds_ = 0.0;
-    mutable double lastForceTime_ = -1.0; ///< time and y of the state scratch_ was made for
-    mutable Eigen::VectorXd lastForceY_;
+    /// Which state an evaluation was made for: the State object, its time and Simbody's
+    /// value versions of q, u and z (bumped on every writable access), so an unchanged state
+    /// is recognised without comparing its values.
+    struct StateStamp {
+        const SimTK::State* state = nullptr;
+        double time = 0.0;
+        long long q = 0, u = 0, z = 0;
+        static StateStamp of(const SimTK::State& s) {
+            return {&s, s.getTime(), s.getQValueVersion(), s.getUValueVersion(), s.getZValueVersion()};
+        }
+        bool operator==(const StateStamp& o) const {
+            return state == o.state && time == o.time && q == o.q && u == o.u && z == o.z;
+        }
+    };
+    mutable StateStamp lastForce_;         ///< the state scratch_ was made for
     mutable bool lastForceValid_ = false;
     mutable long calcForceCalls_ = 0;
 };
