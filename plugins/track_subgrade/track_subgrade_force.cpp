@@ -30,8 +30,7 @@ void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
     zStart_ = state.allocateZ(subsystem_, z);
 }
 
-void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e,
-                                  bool forOutput) const {
+void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e) const {
     const CoupledTrack& ct = *track_;
     const int nw = wheelCount();
     // The Z of this force, read through a pointer (element access of a SimTK::Vector goes
@@ -149,7 +148,7 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     // 4. Generalized forces on the track: a downward force s_j P_j on rail at x_j.
     const auto trackStart = std::chrono::steady_clock::now();
     e.generalizedDynamic = Eigen::VectorXd::Zero(nd_);
-    if (forOutput) e.railLoads = Eigen::VectorXd::Zero(rm.railDofCount());
+    e.railLoads.setZero(rm.railDofCount());
     for (int j : onModel) {
         const double f = -e.blend[j] * P[j];
         if (f == 0.0) continue;
@@ -157,7 +156,7 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
         for (int c = 0; c < 4; ++c) {
             const int r = 2 * node[j] + c;
             e.generalizedDynamic.noalias() += (f * e.weights[j][c]) * cols.col(r);
-            if (forOutput) e.railLoads[rm.railDofIndex(wheels_[j].rail, node[j], 0) + c] += f * e.weights[j][c];
+            e.railLoads[rm.railDofIndex(wheels_[j].rail, node[j], 0) + c] += f * e.weights[j][c];
         }
     }
 
@@ -192,7 +191,7 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
     ContactEvaluation& e = scratch_;
     // With the rail loads (a few adds per wheel), so that the probes can reuse it.
     lastForceValid_ = false;
-    evaluate(state, e, true);
+    evaluate(state, e);
     trackSeconds_ += e.trackSeconds;
     const int nw = wheelCount();
     for (int j = 0; j < nw; ++j) {
@@ -239,7 +238,7 @@ void TrackSubgradeForce::calcForce(const SimTK::State& state,
 const ContactEvaluation& TrackSubgradeForce::evaluationFor(const SimTK::State& state,
                                                            ContactEvaluation& spare) const {
     if (lastForceValid_ && lastForce_ == StateStamp::of(state)) return scratch_;
-    evaluate(state, spare, true);
+    evaluate(state, spare);
     return spare;
 }
 

@@ -36,7 +36,7 @@ struct WheelContact {
 struct ContactEvaluation {
     std::vector<double> x, blend, wheelZ, railZ, compression, load;
     Eigen::VectorXd generalizedDynamic;  ///< Φ_dᵀ F
-    /// Rail-node loads (force on uz, moment on θy; railDofIndex order), only with forOutput:
+    /// Rail-node loads (force on uz, moment on θy; railDofIndex order):
     /// the quasi-static probe response is quasiStaticProbe…(·) times this.
     Eigen::VectorXd railLoads;
     Eigen::VectorXd qd, vd, ad;          ///< dynamic coordinates, rates, accelerations
@@ -65,9 +65,9 @@ public:
     void realizeTopology(SimTK::State& state) const override;
 
     /// Computes loads and state derivatives without touching the state (const, reentrant
-    /// apart from the solver's warm start). `forOutput`: also the quasi-static generalized
-    /// loads, which only the probe recovery needs.
-    void evaluate(const SimTK::State& state, ContactEvaluation& out, bool forOutput = false) const;
+    /// apart from the solver's warm start), the rail-node loads that the probe recovery needs
+    /// included.
+    void evaluate(const SimTK::State& state, ContactEvaluation& out) const;
 
     /// The evaluation (with the rail loads) of exactly this state: the one the last calcForce
     /// made if that was for the same State, time and q, u, z versions (the integrator's last
