@@ -250,7 +250,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         maxima.uz.assign(probes.size(), -1e300);
         long steps = 0;
         double simulated = 0.0;
-        double takenStep = 0.0; // set by the dynamic run only
+        double takenStep = 0.0, requestedStep = 0.0; // set by the dynamic run only
         double probeSeconds = 0.0, outputSeconds = 0.0, integrationSeconds = 0.0;
         std::string method;
 
@@ -311,8 +311,8 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
 
             const double duration = travel / speed;
             const double outDt = 1.0 / spec.outputRateHz;
-            const double dt = stepFittingOutput(
-                spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep, outDt);
+            requestedStep = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
+            const double dt = stepFittingOutput(requestedStep, outDt);
             takenStep = dt;
             FixedStepRk3 integ(system, dt);
             integ.initialize(state);
@@ -403,8 +403,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         }
         if (takenStep > 0) {
             summary["time_step_s"] = takenStep;
-            const double requested = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
-            if (takenStep < requested) summary["time_step_requested_s"] = requested;
+            if (takenStep < requestedStep) summary["time_step_requested_s"] = requestedStep;
         }
         result.summaryJson = summary.dump(2);
         output.writeText("summary.json", result.summaryJson + "\n");
