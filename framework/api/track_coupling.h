@@ -4,6 +4,7 @@
 #pragma once
 
 #include "framework/api/case_spec.h"
+#include "framework/api/state_layout.h"
 
 #include <string>
 #include <vector>
@@ -55,6 +56,13 @@ public:
     virtual void initialize(SimTK::State& state) const = 0;
     /// Reads probes and forces (realizes the state to Acceleration as needed).
     virtual void sample(const SimTK::State& state, CouplingSample& out) const = 0;
+    /// The coupling's auxiliary states (Z) as position/velocity pairs, in the system's Z
+    /// indexing (state realized to Model), for the second-order integrator; empty if the
+    /// coupling adds no Z. A coupling whose Z are not all such pairs can run with RK3 only.
+    virtual std::vector<SecondOrderZBlock> secondOrderZ(const SimTK::State& state) const {
+        (void)state;
+        return {};
+    }
     /// Throws NumericalError if the state shows trouble (NaN, lost contact too long, derailment).
     virtual void check(const SimTK::State& state) const = 0;
     /// Static response at the probes to vertical wheel loads (N, downward positive) on the

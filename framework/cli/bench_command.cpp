@@ -32,7 +32,7 @@ using bench::peakRssGiB;
 struct CoupledOptions {
     int cars = 8;
     double speedKmh = 100, axleLoad = 30, timeStep = 0; // 0: the run loop's default step
-    std::string track = "heavy-haul", damping = "full", cache = "bench-cache";
+    std::string track = "heavy-haul", damping = "full", cache = "bench-cache", integrator;
     bool irregularity = true;
 };
 
@@ -45,6 +45,7 @@ void runCoupled(const CoupledOptions& o) {
         {"irregularity", o.irregularity ? "true" : "false"},
         {"track_damping", o.damping}};
     if (o.timeStep > 0) overrides.push_back({"time_step", formatValue(o.timeStep)});
+    if (!o.integrator.empty()) overrides.push_back({"integrator", o.integrator});
     CaseSpec spec = bench::studyCase(host.registry(), o.axleLoad, o.speedKmh, overrides,
                                      "trackbed bench coupled");
     spec.id = "bench_coupled";
@@ -74,6 +75,7 @@ void runCoupled(const CoupledOptions& o) {
     j["axle_load_t"] = o.axleLoad;
     j["time_step_s"] = s.value("time_step_s", o.timeStep);
     j["track_damping"] = o.damping;
+    j["method"] = s["method"];
     j["wall_s"] = s["wall_time_s"];
     j["simulated_s"] = s["simulated_time_s"];
     j["wall_per_simulated"] = s["wall_time_s"].get<double>() / s["simulated_time_s"].get<double>();
@@ -88,8 +90,8 @@ void runCoupled(const CoupledOptions& o) {
     }
     j["dynamic_coordinates"] = s["track_model"]["dynamic_coordinates"];
     j["peak_rss_GiB"] = peakRssGiB();
-    std::printf("coupled: %d cars, %.0f km/h, %.0f t, dt %.2g s, %s damping\n", o.cars, o.speedKmh,
-                o.axleLoad, j["time_step_s"].get<double>(), o.damping.c_str());
+    std::printf("coupled: %d cars, %.0f km/h, %.0f t, %s damping\n  %s\n", o.cars, o.speedKmh,
+                o.axleLoad, o.damping.c_str(), j["method"].get<std::string>().c_str());
     std::printf("  wall %.1f s for %.2f s simulated (ratio %.1f), %ld steps, peak RSS %.2f GiB\n",
                 j["wall_s"].get<double>(), j["simulated_s"].get<double>(),
                 j["wall_per_simulated"].get<double>(), j["steps"].get<long>(), peakRssGiB());
@@ -120,6 +122,8 @@ void addBenchCommand(CLI::App& app) {
     coupled->add_option("--speed", o->speedKmh, "km/h (above the study's 5 km/h static reference)")->check(CLI::Range(10.0, 120.0));
     coupled->add_option("--axle-load", o->axleLoad, "t (23, 25, 27 or 30: selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
     coupled->add_option("--time-step", o->timeStep, "s (0: the run loop's default)")->check(CLI::Range(0.0, 1e-2));
+    coupled->add_option("--integrator", o->integrator, "verlet|rk3 (default: the scenario's)")
+        ->check(CLI::IsMember({"verlet", "rk3"}));
     coupled->add_option("--track", o->track, "track description");
     coupled->add_option("--track-damping", o->damping, "full|modal")->check(CLI::IsMember({"full", "modal"}));
     coupled->add_option("--cache", o->cache, "reduced-model cache folder");

@@ -1,5 +1,6 @@
 #include "framework/run/case_runner.h"
 #include "framework/run/fixed_step_rk3.h"
+#include "framework/run/fixed_step_verlet.h"
 
 #include "common/input_error.h"
 #include "framework/api/track_coupling.h"
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 
 namespace trackbed {
@@ -190,6 +192,7 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     j["probes"] = probes;
     j["output_rate_hz"] = spec.outputRateHz;
     j["time_step_s"] = spec.timeStep;
+    j["integrator"] = spec.integrator;
     j["modal_track_damping"] = spec.modalTrackDamping;
     j["quasi_static"] = spec.quasiStatic;
     j["version"] = TRACKBED_VERSION;
@@ -314,9 +317,18 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             requestedStep = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
             const double dt = stepFittingOutput(requestedStep, outDt);
             takenStep = dt;
-            FixedStepRk3 integ(system, dt);
-            integ.initialize(state);
-            method = "coupled dynamics, Runge-Kutta 3 (Kutta) fixed step " + formatValue(dt) + " s";
+            std::unique_ptr<FixedStepIntegrator> integ;
+            if (spec.integrator == "rk3") {
+                integ = std::make_unique<FixedStepRk3>(system, dt);
+                method = "coupled dynamics, Runge-Kutta 3 (Kutta) fixed step " + formatValue(dt) + " s";
+            } else if (spec.integrator == "verlet") {
+                integ = std::make_unique<FixedStepVerlet>(system, dt, coupling->secondOrderZ(state));
+                method = "coupled dynamics, velocity Verlet fixed step " + formatValue(dt) + " s";
+            } else {
+                throw InputError(InputLocation{"case " + spec.id, 0, "integrator"}, spec.integrator,
+                                 "verlet or rk3");
+            }
+            integ->initialize(state);
 
             CsvWriter wheelCsv(output.path("wheel_loads.csv"), [&] {
                 std::vector<std::string> h{"time_s"};
@@ -333,10 +345,10 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             for (long k = 1; k <= samples; ++k) {
                 const double t = std::min(k * outDt, duration);
                 const auto tStep = Clock::now();
-                integ.stepTo(t);
+                integ->stepTo(t);
                 const auto tProbes = Clock::now();
                 integrationSeconds += std::chrono::duration<double>(tProbes - tStep).count();
-                const SimTK::State& s = integ.getState();
+                const SimTK::State& s = integ->getState();
                 coupling->check(s);
                 coupling->sample(s, sample);
                 updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
@@ -357,7 +369,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
                 if (progress && k % 50 == 0) progress(double(k) / samples, t);
             }
             simulated = duration;
-            steps = integ.getNumStepsTaken();
+            steps = integ->getNumStepsTaken();
             // Before `system` (which owns the force element the summary reads) is destroyed.
             modelSummary = coupling->modelSummaryJson();
             // The filter needs the cut-off well below the output Nyquist frequency.

@@ -2,37 +2,12 @@
 #include "framework/run/fixed_step_rk3.h"
 
 #include "common/input_error.h"
+#include "framework/run/simbody_vectors.h"
 
 #include <cmath>
 #include <sstream>
 
 namespace trackbed {
-
-namespace {
-
-// Copies a SimTK vector (contiguous or not) into a segment of an Eigen vector.
-void copyOut(const SimTK::Vector& v, double* out) {
-    const int n = v.size();
-    if (n == 0) return;
-    if (v.hasContiguousData()) {
-        const double* p = v.getContiguousScalarData();
-        std::copy(p, p + n, out);
-    } else {
-        for (int i = 0; i < n; ++i) out[i] = v[i];
-    }
-}
-
-void copyIn(const double* in, SimTK::Vector& v) {
-    const int n = v.size();
-    if (n == 0) return;
-    if (v.hasContiguousData()) {
-        std::copy(in, in + n, v.updContiguousScalarData());
-    } else {
-        for (int i = 0; i < n; ++i) v[i] = in[i];
-    }
-}
-
-} // namespace
 
 FixedStepRk3::FixedStepRk3(const SimTK::MultibodySystem& system, double step)
     : system_(system), step_(step) {

@@ -17,30 +17,32 @@
 // Units: SI, the system's own. Frames: none (generalized coordinates).
 #pragma once
 
+#include "framework/run/fixed_step_integrator.h"
+
 #include <Simbody.h>
 
 #include <Eigen/Dense>
 
 namespace trackbed {
 
-class FixedStepRk3 {
+class FixedStepRk3 : public FixedStepIntegrator {
 public:
     /// `step` > 0 (s). The system must have been realized to Topology.
     FixedStepRk3(const SimTK::MultibodySystem& system, double step);
 
     /// Starts from `initial` (copied): applies prescribed motion, normalizes quaternions and
     /// realizes it through Acceleration.
-    void initialize(const SimTK::State& initial);
+    void initialize(const SimTK::State& initial) override;
 
     /// Advances to time `t` (≥ the current time) in steps of the fixed step; the last one
     /// is shortened to land exactly on `t`. Throws trackbed::NumericalError if a state
     /// becomes non-finite, naming the time.
-    void stepTo(double t);
+    void stepTo(double t) override;
 
     /// The current state, realized through Acceleration.
-    const SimTK::State& getState() const { return state_; }
-    long getNumStepsTaken() const { return steps_; }
-    long getNumDerivativeEvaluations() const { return evaluations_; }
+    const SimTK::State& getState() const override { return state_; }
+    long getNumStepsTaken() const override { return steps_; }
+    long getNumDerivativeEvaluations() const override { return evaluations_; }
 
 private:
     /// f = ẏ at (t, y); leaves state_ at (t, y) realized through Acceleration.

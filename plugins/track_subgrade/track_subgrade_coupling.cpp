@@ -9,6 +9,7 @@
 #include <cassert>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace trackbed::track_subgrade {
 
@@ -124,6 +125,11 @@ void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& ou
         out.probeAz[p] = az[p];
     }
     out.wheelLoads = e.load;
+}
+
+std::vector<SecondOrderZBlock> TrackSubgradeCoupling::secondOrderZ(const SimTK::State& state) const {
+    if (!force_) throw std::logic_error("TrackSubgradeCoupling::secondOrderZ before build");
+    return force_->secondOrderZ(state);
 }
 
 void TrackSubgradeCoupling::check(const SimTK::State& state) const {

@@ -23,6 +23,7 @@ public:
     void initialize(SimTK::State& state) const override;
     void sample(const SimTK::State& state, CouplingSample& out) const override;
     void check(const SimTK::State& state) const override;
+    std::vector<SecondOrderZBlock> secondOrderZ(const SimTK::State& state) const override;
     void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
                              const std::vector<double>& load, std::vector<double>& sigmaZZ,
                              std::vector<double>& uz) const override;

@@ -30,6 +30,12 @@ void TrackSubgradeForce::realizeTopology(SimTK::State& state) const {
     zStart_ = state.allocateZ(subsystem_, z);
 }
 
+std::vector<SecondOrderZBlock> TrackSubgradeForce::secondOrderZ(const SimTK::State& state) const {
+    const int start = state.getZStart(subsystem_) + zStart_;
+    const int nw = wheelCount();
+    return {{start, start + nd_, nd_}, {start + 2 * nd_, start + 2 * nd_ + nw, nw}};
+}
+
 void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& e) const {
     const CoupledTrack& ct = *track_;
     const int nw = wheelCount();

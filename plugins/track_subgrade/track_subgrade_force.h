@@ -11,6 +11,7 @@
 // z up); SI units. Follows Simbody's CableSpring pattern: Z allocated in realizeTopology.
 #pragma once
 
+#include "framework/api/state_layout.h"
 #include "plugins/track_subgrade/coupled_track.h"
 #include "plugins/track_subgrade/wheel_load_solver.h"
 #include "plugins/track_subgrade/wheelset_creep.h"
@@ -80,6 +81,9 @@ public:
     /// Offsets into this force's Z vector.
     int zSize() const { return 2 * nd_ + 2 * wheelCount(); }
     SimTK::ZIndex zStart() const { return zStart_; }
+    /// The Z layout above as position/velocity pairs in the system's Z indexing
+    /// (q_d with q̇_d, w_eq with ẇ_eq); `state` realized to Model.
+    std::vector<SecondOrderZBlock> secondOrderZ(const SimTK::State& state) const;
     SimTK::SubsystemIndex subsystem() const { return subsystem_; }
     /// Wall time spent in calcForce (track and contact) and the number of calls so far.
     double calcForceSeconds() const { return calcForceSeconds_; }

@@ -90,10 +90,13 @@ public:
              "how the static-reference run is computed"},
             {"track_damping", T::String, "full", 0, 0, {"full", "modal"},
              "full: reduced damping matrix as projected; modal: its diagonal only (faster)"},
-            // 2.5e-4 s: on the default track (30 t, 100 km/h, 8 cars) it gives the same maxima
-            // as 1e-4 s (stress within 0.02 %, acceleration within 0.3 %) in half the time
-            // (docs/coupling.md); RK3 is stable to ω·dt ≤ √3 and the dynamic band ends at 300 Hz.
+            // 2.5e-4 s with velocity Verlet: on the default track (30 t, 100 km/h, 8 cars) the
+            // maxima are within 0.1 % (stress) and 1.9 % (acceleration; 0.4 % below 100 Hz) of
+            // RK3 at 6.25e-5 s, at a third of RK3's cost at 2.5e-4 s (docs/coupling.md, "Time
+            // step and integrator"); the dynamic band ends at 300 Hz, ω·dt = 0.47.
             {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)"},
+            {"integrator", T::String, "verlet", 0, 0, {"verlet", "rk3"},
+             "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three"},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
         };
     }
@@ -145,6 +148,7 @@ public:
                     c.trackFile = track;
                     c.probes = probes;
                     c.timeStep = p.number("time_step");
+                    c.integrator = p.string("integrator");
                     c.modalTrackDamping = p.string("track_damping") == "modal";
                     c.outputRateHz = p.number("output_rate_hz");
                     c.irregularity.enabled = !reference && p.boolean("irregularity");

@@ -1,10 +1,11 @@
-// The run loop's integrator (framework/run/fixed_step_rk3.h): third-order convergence on a
+// The run loop's RK3 integrator (framework/run/fixed_step_rk3.h): third-order convergence on a
 // mass–spring system, the same trajectory as Simbody's fixed-step RungeKutta3Integrator,
 // quaternions kept normalized, prescribed motion honoured, exact landing on output times,
 // and a non-finite state reported.
 #include "framework/run/fixed_step_rk3.h"
 
 #include "common/input_error.h"
+#include "tests/unit/framework/oscillator_system.h"
 
 #include <Simbody.h>
 #include <gtest/gtest.h>
@@ -13,30 +14,9 @@
 #include <limits>
 
 using trackbed::FixedStepRk3;
+using trackbed::test::Oscillator;
 
 namespace {
-
-// A 2 kg block on a slider with an 800 N/m spring: ω = 20 rad/s, x(t) = x0 cos ωt.
-struct Oscillator {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    SimTK::MobilizedBody::Slider block;
-    static constexpr double mass = 2.0, stiffness = 800.0, x0 = 0.01;
-    Oscillator() {
-        SimTK::Body::Rigid body(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1)));
-        block = SimTK::MobilizedBody::Slider(matter.Ground(), SimTK::Transform(), body,
-                                             SimTK::Transform());
-        SimTK::Force::MobilityLinearSpring(forces, block, SimTK::MobilizerQIndex(0), stiffness, 0.0);
-        system.realizeTopology();
-    }
-    SimTK::State initial() {
-        SimTK::State s = system.getDefaultState();
-        block.setOneQ(s, 0, x0);
-        return s;
-    }
-    double exact(double t) const { return x0 * std::cos(std::sqrt(stiffness / mass) * t); }
-};
 
 double errorAt(double step, double tEnd) {
     Oscillator o;
