@@ -1,7 +1,7 @@
 # Coupled-run validation (label validation): the trackbed command on a small test track, and
 # the 30 t study on the default track (labels validation and study: long).
 function(trackbed_add_coupled_validation NAME SOURCE LABELS TIMEOUT)
-  add_executable(${NAME} ${SOURCE} run_helpers.cpp)
+  add_executable(${NAME} ${SOURCE} run_helpers.cpp half_space_train.cpp)
   target_link_libraries(${NAME} PRIVATE trackbed_track_subgrade_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(${NAME} PRIVATE
     TRACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -14,3 +14,6 @@ endfunction()
 
 trackbed_add_coupled_validation(validation_coupled_smooth test_coupled_smooth.cpp validation 3600)
 trackbed_add_coupled_validation(validation_study_30t test_study_30t.cpp "validation;study" 14400)
+# The closed-form elastic estimate the study test compares with (fast: label unit).
+trackbed_add_gtest(test_half_space_train LABEL unit SOURCES test_half_space_train.cpp half_space_train.cpp
+  LIBRARIES trackbed_common)

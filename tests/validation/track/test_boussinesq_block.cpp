@@ -7,6 +7,7 @@
 #include "track/static_response.h"
 #include "track/track_description.h"
 #include "track/track_mesh.h"
+#include "tests/validation/boussinesq.h"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,9 @@
 #include <cstdio>
 
 using namespace trackbed::track;
+using trackbed::validation::hollCorner;
 
 namespace {
-// Holl (1940), VALIDATION_DATA §6: σz under a corner of a B × L rectangle at depth z.
-double hollCorner(double q, double b, double l, double z) {
-    const double r1 = std::sqrt(l * l + z * z), r2 = std::sqrt(b * b + z * z);
-    const double r3 = std::sqrt(l * l + b * b + z * z);
-    return q / (2 * M_PI) * (std::atan(l * b / (z * r3)) + l * b * z / r3 * (1 / (r1 * r1) + 1 / (r2 * r2)));
-}
-
 // Symmetric axis points: fine (h) over the loaded half-width a, graded out to `extent`.
 std::vector<double> axisPoints(double a, double h, double extent, double growth) {
     std::vector<double> inner = uniformPoints(0.0, a, h);
