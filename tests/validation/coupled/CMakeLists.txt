@@ -17,3 +17,4 @@ trackbed_add_coupled_validation(validation_study_30t test_study_30t.cpp "validat
 # The closed-form elastic estimate the study test compares with (fast: label unit).
 trackbed_add_gtest(test_half_space_train LABEL unit SOURCES test_half_space_train.cpp half_space_train.cpp
   LIBRARIES trackbed_common)
+trackbed_add_coupled_validation(validation_integrator_accuracy test_integrator_accuracy.cpp "validation;study" 3600)

@@ -26,8 +26,8 @@ using namespace trackbed::testing;
 namespace {
 
 const std::string kSmallTrack = std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml";
-// RK3 is stable to ω·dt ≤ √3; the small track's highest dynamic mode is ~960 Hz, so 2.5e-4 s
-// keeps ω·dt = 1.5 and is four times cheaper than the study's 1e-4 s.
+// The default velocity Verlet is stable to ω·dt < 2 (RK3 to √3); the small track's highest
+// dynamic mode is ~960 Hz, so 2.5e-4 s keeps ω·dt = 1.5.
 const std::string kStep = "time_step=2.5e-4";
 
 double probeMax(const nlohmann::json& summary, double depth, double lateral, const char* key) {
