@@ -1,7 +1,7 @@
 // The run loop's RK3 integrator (framework/run/fixed_step_rk3.h): third-order convergence on a
-// mass–spring system, the same trajectory as Simbody's fixed-step RungeKutta3Integrator,
-// quaternions kept normalized, prescribed motion honoured, exact landing on output times,
-// and a non-finite state reported.
+// mass–spring system and the same trajectory as Simbody's fixed-step RungeKutta3Integrator.
+// What it shares with Verlet (quaternions, prescribed motion, landing on output times,
+// non-finite states) is in test_fixed_step_common.cpp.
 #include "framework/run/fixed_step_rk3.h"
 
 #include "common/input_error.h"
@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 
 using trackbed::FixedStepRk3;
 using trackbed::test::Oscillator;
@@ -67,68 +66,4 @@ TEST(FixedStepRk3, SameTrajectoryAsSimbodysFixedStepRungeKutta3) {
     }
     EXPECT_EQ(ours.getNumStepsTaken(), 500);
     EXPECT_EQ(ours.getNumDerivativeEvaluations(), 1 + 3 * 500);
-}
-
-TEST(FixedStepRk3, KeepsQuaternionsNormalizedAndPrescribedMotion) {
-    // A free body spinning about a skew axis, carried by a slider prescribed at 2 m/s.
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    SimTK::MobilizedBody::Slider carrier(matter.Ground(), SimTK::Transform(),
-                                         SimTK::Body::Massless(), SimTK::Transform());
-    SimTK::Motion::Steady(carrier, 2.0);
-    SimTK::Body::Rigid body(SimTK::MassProperties(3.0, SimTK::Vec3(0), SimTK::Inertia(1, 2, 3)));
-    SimTK::MobilizedBody::Free free(carrier, SimTK::Transform(), body, SimTK::Transform());
-    system.realizeTopology();
-    SimTK::State s = system.getDefaultState();
-    free.setUToFitAngularVelocity(s, SimTK::Vec3(3, 5, 7));
-    FixedStepRk3 integ(system, 2e-3);
-    integ.initialize(s);
-    integ.stepTo(1.0);
-    const SimTK::State& end = integ.getState();
-    // Normalized after every step: the norm is 1 to rounding.
-    const SimTK::Vec4 q = free.getQ(end).getSubVec<4>(0);
-    EXPECT_NEAR(q.norm(), 1.0, 1e-14);
-    // The prescribed slider: x = 2 t exactly (RK3 integrates a constant rate exactly).
-    EXPECT_NEAR(carrier.getOneQ(end, 0), 2.0, 1e-12);
-    EXPECT_DOUBLE_EQ(carrier.getOneU(end, 0), 2.0);
-    // Torque-free rotation conserves kinetic energy. RK3 changes a linear oscillation's
-    // energy by |R(iθ)|² − 1 ≈ −θ⁴/12 per step; with θ = |ω| h = 9.1 · 2e-3 over 500 steps
-    // that is 4.6e-6 at most, the bound.
-    system.prescribe(s); // the carrier's 2 m/s is in the kinetic energy at the start too
-    system.realize(s, SimTK::Stage::Velocity);
-    EXPECT_NEAR(system.calcKineticEnergy(end) / system.calcKineticEnergy(s), 1.0, 4.6e-6);
-}
-
-TEST(FixedStepRk3, LandsOnTheRequestedTimeWithAShortLastStep) {
-    Oscillator o;
-    FixedStepRk3 integ(o.system, 1e-3);
-    integ.initialize(o.initial());
-    integ.stepTo(0.0105); // 10 whole steps and one of 0.5e-3
-    EXPECT_DOUBLE_EQ(integ.getState().getTime(), 0.0105);
-    EXPECT_EQ(integ.getNumStepsTaken(), 11);
-    integ.stepTo(0.0105); // already there: no step
-    EXPECT_EQ(integ.getNumStepsTaken(), 11);
-}
-
-TEST(FixedStepRk3, ANonFiniteStateStopsWithTheTime) {
-    Oscillator o;
-    SimTK::Force::MobilityConstantForce(o.forces, o.block, 0,
-                                        std::numeric_limits<double>::quiet_NaN());
-    o.system.realizeTopology();
-    FixedStepRk3 integ(o.system, 1e-3);
-    integ.initialize(o.initial());
-    try {
-        integ.stepTo(0.01);
-        FAIL() << "expected a NumericalError";
-    } catch (const trackbed::NumericalError& e) {
-        EXPECT_NE(std::string(e.what()).find("non-finite state at t = 0.001 s"), std::string::npos)
-            << e.what();
-    }
-}
-
-TEST(FixedStepRk3, RefusesANonPositiveStep) {
-    Oscillator o;
-    EXPECT_THROW(FixedStepRk3(o.system, 0.0), trackbed::NumericalError);
-    EXPECT_THROW(FixedStepRk3(o.system, -1e-3), trackbed::NumericalError);
 }

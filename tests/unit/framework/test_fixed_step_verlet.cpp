@@ -1,8 +1,8 @@
 // The run loop's velocity Verlet integrator (framework/run/fixed_step_verlet.h): second-order
 // convergence with a velocity-dependent force, bounded energy error without damping (where
 // RK3 loses energy steadily), auxiliary states (Z) integrated exactly like q and u, one
-// evaluation per step, quaternions and prescribed motion, the Z layout checked, exact landing
-// on output times and a non-finite state reported.
+// evaluation per step, the Z layout checked. What it shares with RK3 is in
+// test_fixed_step_common.cpp.
 #include "framework/run/fixed_step_verlet.h"
 
 #include "common/input_error.h"
@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 using trackbed::FixedStepVerlet;
@@ -148,64 +147,23 @@ TEST(FixedStepVerlet, RefusesZThatAreNotAllInPairs) {
     EXPECT_THROW(outside.initialize(s), std::logic_error);
 }
 
-TEST(FixedStepVerlet, KeepsQuaternionsNormalizedAndPrescribedMotion) {
-    // A free body spinning about a skew axis, carried by a slider prescribed at 2 m/s.
+TEST(FixedStepVerlet, CorrectedVelocitiesKeepPrescribedValues) {
+    // A block on a slider whose velocity is prescribed, u(t) = 0.5 sin(20 t) m/s: the method's
+    // own u (getU) is the prescribed value after every step, not the kicked one (the kicks'
+    // trapezoid of u̇ drifts from it by a few 1e-6 m/s here).
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
     SimTK::GeneralForceSubsystem forces(system);
-    SimTK::MobilizedBody::Slider carrier(matter.Ground(), SimTK::Transform(),
-                                         SimTK::Body::Massless(), SimTK::Transform());
-    SimTK::Motion::Steady(carrier, 2.0);
-    SimTK::Body::Rigid body(SimTK::MassProperties(3.0, SimTK::Vec3(0), SimTK::Inertia(1, 2, 3)));
-    SimTK::MobilizedBody::Free free(carrier, SimTK::Transform(), body, SimTK::Transform());
+    SimTK::Body::Rigid body(SimTK::MassProperties(2.0, SimTK::Vec3(0), SimTK::Inertia(1)));
+    SimTK::MobilizedBody::Slider slider(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    SimTK::Motion::Sinusoid(slider, SimTK::Motion::Velocity, 0.5, 20.0, 0.0);
     system.realizeTopology();
-    SimTK::State s = system.getDefaultState();
-    free.setUToFitAngularVelocity(s, SimTK::Vec3(3, 5, 7));
-    FixedStepVerlet integ(system, 2e-3, {});
-    integ.initialize(s);
-    integ.stepTo(1.0);
-    const SimTK::State& end = integ.getState();
-    EXPECT_NEAR(free.getQ(end).getSubVec<4>(0).norm(), 1.0, 1e-14);
-    // x = 2 t: the drift integrates the constant prescribed rate exactly.
-    EXPECT_NEAR(carrier.getOneQ(end, 0), 2.0, 1e-12);
-    EXPECT_DOUBLE_EQ(carrier.getOneU(end, 0), 2.0);
-    EXPECT_DOUBLE_EQ(integ.getU()[carrier.getFirstUIndex(end)], 2.0);
-    // Torque-free rotation: Verlet keeps the kinetic energy within O((|ω| h)²) without drift;
-    // |ω| h = 0.018, so 3e-4 bounds it with room.
-    system.prescribe(s);
-    system.realize(s, SimTK::Stage::Velocity);
-    EXPECT_NEAR(system.calcKineticEnergy(end) / system.calcKineticEnergy(s), 1.0, 3e-4);
-}
-
-TEST(FixedStepVerlet, LandsOnTheRequestedTimeWithAShortLastStep) {
-    Oscillator o;
-    FixedStepVerlet integ(o.system, 1e-3, {});
-    integ.initialize(o.initial());
-    integ.stepTo(0.0105); // 10 whole steps and one of 0.5e-3
-    EXPECT_DOUBLE_EQ(integ.getState().getTime(), 0.0105);
-    EXPECT_EQ(integ.getNumStepsTaken(), 11);
-    integ.stepTo(0.0105);
-    EXPECT_EQ(integ.getNumStepsTaken(), 11);
-}
-
-TEST(FixedStepVerlet, ANonFiniteStateStopsWithTheTime) {
-    Oscillator o;
-    SimTK::Force::MobilityConstantForce(o.forces, o.block, 0,
-                                        std::numeric_limits<double>::quiet_NaN());
-    o.system.realizeTopology();
-    FixedStepVerlet integ(o.system, 1e-3, {});
-    integ.initialize(o.initial());
-    try {
-        integ.stepTo(0.01);
-        FAIL() << "expected a NumericalError";
-    } catch (const trackbed::NumericalError& e) {
-        EXPECT_NE(std::string(e.what()).find("non-finite state at t = 0.001 s"), std::string::npos)
-            << e.what();
+    FixedStepVerlet integ(system, 1e-3, {});
+    integ.initialize(system.getDefaultState());
+    for (int k = 1; k <= 10; ++k) {
+        const double t = 0.0137 * k;
+        integ.stepTo(t);
+        // 1e-15 m/s: rounding of sin.
+        EXPECT_NEAR(integ.getU()[slider.getFirstUIndex(integ.getState())], 0.5 * std::sin(20 * t), 1e-15);
     }
-}
-
-TEST(FixedStepVerlet, RefusesANonPositiveStep) {
-    Oscillator o;
-    EXPECT_THROW(FixedStepVerlet(o.system, 0.0, {}), trackbed::NumericalError);
-    EXPECT_THROW(FixedStepVerlet(o.system, -1e-3, {}), trackbed::NumericalError);
 }
