@@ -40,7 +40,9 @@ void FixedStepVerlet::initialize(const SimTK::State& initial) {
         if (use[i] != 1)
             throw std::logic_error("FixedStepVerlet: Z " + std::to_string(i) + " is in " +
                                    std::to_string(use[i]) +
-                                   " position/velocity pairs; every Z must be in exactly one");
+                                   " position/velocity pairs; every Z must be in exactly one "
+                                   "(a coupling declares them in TrackCoupling::secondOrderZ; "
+                                   "integrator=rk3 needs no pairs)");
     }
     q_.resize(nq_);
     u_.resize(nu_);
