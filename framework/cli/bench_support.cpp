@@ -37,7 +37,8 @@ CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
     std::unique_ptr<Scenario> study = registry.makeScenario("heavy-haul-study");
     ParameterSet params(study->parameters());
     params.set("axle_loads", formatValue(axleLoadT), where);
-    // The lowest speed is the study's static reference: 5 km/h before the benchmark speed.
+    // The study adds its static reference (reference_speed, 5 km/h) itself; listing it keeps
+    // the case list explicit.
     params.set("speeds", "5," + formatValue(speedKmh), where);
     for (const auto& kv : overrides) params.set(kv.first, kv.second, where);
     for (const CaseSpec& c : study->cases(params))

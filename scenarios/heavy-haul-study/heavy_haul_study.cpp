@@ -73,7 +73,10 @@ public:
             {"axle_loads", T::NumberList, "23,25,27,30", 21, 30, {},
              "axle loads (t); each selects vehicles/wagon-<load>t.urdf"},
             {"speeds", T::NumberList, "5,50,55,60,65,70,75,80,85,90,95,100", 1, 120, {},
-             "speeds (km/h); the lowest is run without irregularity as the static reference"},
+             "speeds (km/h) of the dynamic runs; reference_speed among them is the static reference"},
+            {"reference_speed", T::Number, "5", 0.5, 30, {},
+             "speed (km/h) of the static reference run (no irregularity), run for every axle load "
+             "whether or not `speeds` lists it; the other speeds must be faster"},
             {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)"},
             {"cars", T::Integer, "8", 1, 20, {}, "cars per train"},
             {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)"},
@@ -117,8 +120,17 @@ public:
                 throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
                                  "whole numbers");
         const std::string track = resolveData(trackSearchPath(), ".toml", p.string("track"), "track");
-        double slowest = 1e300;
-        for (double v : speeds) slowest = std::min(slowest, v);
+        // The static reference (the study's 5 km/h run) first, then the dynamic speeds.
+        const double referenceSpeed = p.number("reference_speed");
+        std::vector<double> caseSpeeds{referenceSpeed};
+        for (double v : speeds) {
+            if (v == referenceSpeed) continue;
+            if (v < referenceSpeed)
+                throw InputError(InputLocation{"scenario parameters", 0, "speeds"}, numberText(v),
+                                 "speeds above reference_speed (" + numberText(referenceSpeed) +
+                                     " km/h, the static reference)");
+            caseSpeeds.push_back(v);
+        }
 
         std::vector<ProbeSpec> probes;
         for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
@@ -132,8 +144,8 @@ public:
             }
             const std::string wagon = "wagon-" + numberText(load) + "t";
             const std::string vehicle = resolveData(vehicleSearchPath(), ".urdf", wagon, "axle_loads");
-            for (double v : speeds) {
-                const bool reference = v == slowest;
+            for (double v : caseSpeeds) {
+                const bool reference = v == referenceSpeed;
                 const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : seeds;
                 for (double seed : caseSeeds) {
                     CaseSpec c;

@@ -1,0 +1,78 @@
+// heavy-haul-study's cases (scenarios/heavy-haul-study): the static reference run is added for
+// every axle load whatever `speeds` lists, so `--set speeds=100` gives the 100 km/h dynamic
+// case beside its reference; speeds below the reference are refused with a message naming
+// the key; the integrator and step reach the cases.
+#include "common/input_error.h"
+#include "framework/api/scenario.h"
+#include "framework/plugin/plugin_host.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace trackbed;
+
+namespace {
+
+std::vector<CaseSpec> casesOf(const std::vector<std::pair<std::string, std::string>>& sets) {
+    static PluginHost host;
+    static bool loaded = false;
+    if (!loaded) {
+        host.loadAll({SearchDir{STUDY_PLUGIN_DIR, "test", true}});
+        loaded = true;
+    }
+    std::unique_ptr<Scenario> study = host.registry().makeScenario("heavy-haul-study");
+    ParameterSet params(study->parameters());
+    for (const auto& kv : sets) params.set(kv.first, kv.second, "test");
+    return study->cases(params);
+}
+
+} // namespace
+
+TEST(HeavyHaulStudyCases, ASingleDynamicSpeedGetsItsStaticReference) {
+    const auto cases = casesOf({{"axle_loads", "30"}, {"speeds", "100"}});
+    ASSERT_EQ(cases.size(), 2u);
+    EXPECT_EQ(cases[0].id, "30t_5kmh");
+    EXPECT_EQ(cases[0].speedKmh, 5.0);
+    EXPECT_TRUE(cases[0].quasiStatic);
+    EXPECT_FALSE(cases[0].irregularity.enabled);
+    EXPECT_EQ(cases[1].id, "30t_100kmh_seed1");
+    EXPECT_FALSE(cases[1].quasiStatic);
+    EXPECT_TRUE(cases[1].irregularity.enabled);
+    EXPECT_EQ(cases[1].integrator, "verlet");
+}
+
+TEST(HeavyHaulStudyCases, TheReferenceIsNotRepeatedWhenListed) {
+    const auto cases =
+        casesOf({{"axle_loads", "23,30"}, {"speeds", "5,50"}, {"seeds", "1,2"}, {"integrator", "rk3"}});
+    // Per load: the reference once, 50 km/h once per seed.
+    ASSERT_EQ(cases.size(), 6u);
+    EXPECT_EQ(cases[0].id, "23t_5kmh");
+    EXPECT_EQ(cases[1].id, "23t_50kmh_seed1");
+    EXPECT_EQ(cases[2].id, "23t_50kmh_seed2");
+    EXPECT_EQ(cases[3].id, "30t_5kmh");
+    for (const auto& c : cases) EXPECT_EQ(c.integrator, "rk3") << c.id;
+}
+
+TEST(HeavyHaulStudyCases, AnotherReferenceSpeed) {
+    const auto cases = casesOf({{"axle_loads", "30"}, {"speeds", "50"}, {"reference_speed", "10"},
+                                {"static_method", "dynamic"}});
+    ASSERT_EQ(cases.size(), 2u);
+    EXPECT_EQ(cases[0].id, "30t_10kmh");
+    EXPECT_FALSE(cases[0].quasiStatic);
+    EXPECT_FALSE(cases[0].irregularity.enabled);
+}
+
+TEST(HeavyHaulStudyCases, SpeedsBelowTheReferenceAreRefused) {
+    try {
+        casesOf({{"axle_loads", "30"}, {"speeds", "3,50"}});
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("speeds"), std::string::npos) << m;
+        EXPECT_NE(m.find("3"), std::string::npos) << m;
+        EXPECT_NE(m.find("reference_speed (5 km/h"), std::string::npos) << m;
+    }
+}
