@@ -29,19 +29,23 @@ namespace trackbed {
 namespace {
 
 constexpr double kmhToMs = 1.0 / 3.6;
-/// RK3 step when the case does not set one (s): docs/coupling.md, "Time step and damping".
+/// Integrator step when the case does not set one (s): docs/coupling.md, "Time step and
+/// integrator".
 constexpr double kDefaultTimeStep = 2.5e-4;
 
 struct ProbeMaxima {
     std::vector<double> sigma, sigmaTime, az, azTime, uz;
-    /// Maxima of |az| after a zero-phase 100 Hz low-pass (empty for quasi-static runs).
-    std::vector<double> azLowPass;
+    /// Per low-pass cut-off (Hz): maxima of |az| after the zero-phase low-pass (empty for
+    /// quasi-static runs).
+    std::vector<std::pair<double, std::vector<double>>> azLowPass;
 };
 
-// The band in which the reduced model's accelerations are verified against full order
-// (issue bound: 0–100 Hz, docs/reduction.md) and which the depth mesh resolves; reported
-// beside the unfiltered maxima.
-constexpr double kAccelerationLowPassHz = 100.0;
+// Low-pass cut-offs whose acceleration maxima are reported beside the unfiltered ones:
+// 100 Hz, the band in which the reduced model's accelerations are verified against full
+// order (issue bound: 0–100 Hz, docs/reduction.md) and which the depth mesh resolves; 50,
+// 20 and 10 Hz show how the maxima split by frequency (docs/results-30t.md, "Acceleration
+// with depth").
+constexpr double kAccelerationLowPassHz[] = {100.0, 50.0, 20.0, 10.0};
 
 void updateMaxima(ProbeMaxima& m, const std::vector<double>& sigma, const std::vector<double>& az,
                   const std::vector<double>& uz, double t) {
@@ -106,7 +110,8 @@ nlohmann::json summaryJson(const CaseSpec& spec, const std::vector<ProbeSpec>& p
         e["max_sigma_zz_kPa"] = m.sigma[p] / 1e3;
         e["time_of_max_sigma_s"] = m.sigmaTime[p];
         e["max_az_m_s2"] = m.az[p];
-        if (!m.azLowPass.empty()) e["max_az_100Hz_m_s2"] = m.azLowPass[p];
+        for (const auto& band : m.azLowPass)
+            e["max_az_" + formatValue(band.first) + "Hz_m_s2"] = band.second[p];
         e["time_of_max_az_s"] = m.azTime[p];
         e["max_settlement_mm"] = m.uz[p] * 1e3;
         list.push_back(e);
@@ -373,12 +378,13 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             // Before `system` (which owns the force element the summary reads) is destroyed.
             modelSummary = coupling->modelSummaryJson();
             // The filter needs the cut-off well below the output Nyquist frequency.
-            if (spec.outputRateHz >= 4 * kAccelerationLowPassHz && samples > 8) {
-                const Eigen::MatrixXd filtered =
-                    track::lowPassZeroPhase(azHistory, outDt, kAccelerationLowPassHz);
-                maxima.azLowPass.resize(probes.size());
+            for (const double cutoff : kAccelerationLowPassHz) {
+                if (spec.outputRateHz < 4 * cutoff || samples <= 8) continue;
+                const Eigen::MatrixXd filtered = track::lowPassZeroPhase(azHistory, outDt, cutoff);
+                std::vector<double> peaks(probes.size());
                 for (size_t p = 0; p < probes.size(); ++p)
-                    maxima.azLowPass[p] = filtered.col(p).cwiseAbs().maxCoeff();
+                    peaks[p] = filtered.col(p).cwiseAbs().maxCoeff();
+                maxima.azLowPass.emplace_back(cutoff, std::move(peaks));
             }
             wheelCsv.close();
         }
