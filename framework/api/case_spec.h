@@ -41,9 +41,10 @@ struct CaseSpec {
     std::vector<ProbeSpec> probes;
     double outputRateHz = 1000.0;
     double timeStep = 0.0;        ///< 0: the integrator's default
-    /// "verlet" (velocity Verlet, one evaluation per step) or "rk3" (Kutta's RK3, three);
-    /// docs/coupling.md, "Time step and integrator".
-    std::string integrator = "verlet";
+    /// "auto" (velocity Verlet where it is stable at the step for the track model, else RK3),
+    /// "verlet" (one evaluation per step) or "rk3" (Kutta's RK3, three); docs/coupling.md,
+    /// "Time step and integrator".
+    std::string integrator = "auto";
     /// true: the track's reduced damping is used as modal (diagonal) damping only.
     bool modalTrackDamping = false;
     /// true: move the static loads along the track instead of integrating in time

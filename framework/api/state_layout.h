@@ -1,3 +1,5 @@
+// What the run loop's integrators need to know of a coupling's own states.
+//
 // SecondOrderZBlock: a run of auxiliary states (Simbody Z) that are positions and the run of
 // Z that are their rates, d/dt Z[position + i] = Z[velocity + i] for i < count. A coupling
 // declares its blocks so that a second-order integrator (framework/run/fixed_step_verlet.h)
@@ -10,6 +12,15 @@ struct SecondOrderZBlock {
     int position = 0;
     int velocity = 0;
     int count = 0;
+};
+
+/// LinearBlockBounds: the highest natural frequency and the largest damping rate of the linear
+/// system a coupling integrates (for the track: its dynamic coordinates and equivalent
+/// tracks), for the integrators' stability check (framework/run/integrator_stability.h).
+/// Zero: not known, not checked.
+struct LinearBlockBounds {
+    double maxFrequency = 0.0;   ///< rad/s
+    double maxDampingRate = 0.0; ///< 1/s (largest eigenvalue of the mass-normalized damping)
 };
 
 } // namespace trackbed

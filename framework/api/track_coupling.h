@@ -63,6 +63,9 @@ public:
         (void)state;
         return {};
     }
+    /// Bounds of the coupling's linear block for the stability check (after prepare);
+    /// zeros when not known.
+    virtual LinearBlockBounds linearBlockBounds() const { return {}; }
     /// Throws NumericalError if the state shows trouble (NaN, lost contact too long, derailment).
     virtual void check(const SimTK::State& state) const = 0;
     /// Static response at the probes to vertical wheel loads (N, downward positive) on the

@@ -122,8 +122,8 @@ void addBenchCommand(CLI::App& app) {
     coupled->add_option("--speed", o->speedKmh, "km/h (above the study's 5 km/h static reference)")->check(CLI::Range(10.0, 120.0));
     coupled->add_option("--axle-load", o->axleLoad, "t (23, 25, 27 or 30: selects wagon-<t>t)")->check(CLI::Range(21.0, 30.0));
     coupled->add_option("--time-step", o->timeStep, "s (0: the run loop's default)")->check(CLI::Range(0.0, 1e-2));
-    coupled->add_option("--integrator", o->integrator, "verlet|rk3 (default: the scenario's)")
-        ->check(CLI::IsMember({"verlet", "rk3"}));
+    coupled->add_option("--integrator", o->integrator, "auto|verlet|rk3 (default: the scenario's)")
+        ->check(CLI::IsMember({"auto", "verlet", "rk3"}));
     coupled->add_option("--track", o->track, "track description");
     coupled->add_option("--track-damping", o->damping, "full|modal")->check(CLI::IsMember({"full", "modal"}));
     coupled->add_option("--cache", o->cache, "reduced-model cache folder");

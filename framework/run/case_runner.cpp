@@ -1,6 +1,7 @@
 #include "framework/run/case_runner.h"
 #include "framework/run/fixed_step_rk3.h"
 #include "framework/run/fixed_step_verlet.h"
+#include "framework/run/integrator_stability.h"
 
 #include "common/input_error.h"
 #include "framework/api/track_coupling.h"
@@ -322,17 +323,19 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
             requestedStep = spec.timeStep > 0 ? spec.timeStep : kDefaultTimeStep;
             const double dt = stepFittingOutput(requestedStep, outDt);
             takenStep = dt;
+            // Stability of the method at this step on the track block, before anything runs.
+            std::string why;
+            const StepMethod stepMethod =
+                chooseStepMethod(spec.id, spec.integrator, dt, coupling->linearBlockBounds(), why);
             std::unique_ptr<FixedStepIntegrator> integ;
-            if (spec.integrator == "rk3") {
+            if (stepMethod == StepMethod::Rk3) {
                 integ = std::make_unique<FixedStepRk3>(system, dt);
                 method = "coupled dynamics, Runge-Kutta 3 (Kutta) fixed step " + formatValue(dt) + " s";
-            } else if (spec.integrator == "verlet") {
+            } else {
                 integ = std::make_unique<FixedStepVerlet>(system, dt, coupling->secondOrderZ(state));
                 method = "coupled dynamics, velocity Verlet fixed step " + formatValue(dt) + " s";
-            } else {
-                throw InputError(InputLocation{"case " + spec.id, 0, "integrator"}, spec.integrator,
-                                 "verlet or rk3");
             }
+            if (!why.empty()) method += " (" + why + ")";
             integ->initialize(state);
 
             CsvWriter wheelCsv(output.path("wheel_loads.csv"), [&] {

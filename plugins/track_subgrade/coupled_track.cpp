@@ -74,6 +74,32 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
             nearest = i;
     const double rate = nd > 0 ? rm.damping(nearest, nearest) : 0.0; // 1/s: c/m of that mode
     ct.equivalent.damping = rate * ct.equivalent.mass;
+    // Bounds for the integrators' stability check (framework/run/integrator_stability.h).
+    ct.maxFrequency = nd > 0 ? std::sqrt(ct.omegaSquaredDynamic.maxCoeff()) : 0.0;
+    double dampingRate = nd > 0 ? ct.dampingDiagonal.head(nd).maxCoeff() : 0.0;
+    if (!ct.modalDamping && nd > 0) {
+        // Largest eigenvalue of the symmetric positive semi-definite block by power iteration
+        // (Golub & Van Loan, Matrix Computations, §8.2.1): ‖D v‖ for unit v converges to it from
+        // below; 1e-6 relative is far finer than the check needs (it keeps a margin).
+        const Eigen::MatrixXd D = rm.damping.topLeftCorner(nd, nd);
+        Eigen::VectorXd v = Eigen::VectorXd::Ones(nd).normalized();
+        double estimate = 0.0;
+        for (int it = 0; it < 1000; ++it) {
+            const Eigen::VectorXd w = D * v;
+            const double norm = w.norm();
+            if (!(norm > 0.0)) break;
+            v = w / norm;
+            const bool converged = std::abs(norm - estimate) <= 1e-6 * norm;
+            estimate = norm;
+            if (converged) break;
+        }
+        dampingRate = std::max(dampingRate, estimate);
+    }
+    if (ct.equivalent.mass > 0) {
+        ct.maxFrequency = std::max(ct.maxFrequency, std::sqrt(ct.equivalent.stiffness / ct.equivalent.mass));
+        dampingRate = std::max(dampingRate, ct.equivalent.damping / ct.equivalent.mass);
+    }
+    ct.maxDampingRate = dampingRate;
     return ct;
 }
 

@@ -46,6 +46,10 @@ struct CoupledTrack {
     /// on probe maxima in docs/coupling.md. Empty when the damping is used as modal.
     Eigen::MatrixXf dampingLowerSingle;
     EquivalentTrack equivalent;
+    /// For the integrators' stability check: the highest natural frequency (rad/s) and the
+    /// largest damping rate (1/s: the largest eigenvalue of the dynamic damping block, or
+    /// c/m of the equivalent track if larger) of what is integrated here.
+    double maxFrequency = 0.0, maxDampingRate = 0.0;
     double sectionStart = 0.0, sectionEnd = 0.0, blendLength = 3.0;
 
     /// Blending weight s(x) and its value range [0, 1].

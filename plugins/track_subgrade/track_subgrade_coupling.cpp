@@ -212,6 +212,8 @@ std::string TrackSubgradeCoupling::modelSummaryJson() const {
     j << "{\"reduced_size\": " << rm.size() << ", \"dynamic_coordinates\": " << rm.dynamicCount
       << ", \"max_dynamic_frequency_Hz\": "
       << (rm.dynamicCount > 0 ? std::sqrt(rm.omegaSquared[rm.dynamicCount - 1]) / (2 * M_PI) : 0.0)
+      << ", \"max_frequency_Hz\": " << track_->maxFrequency / (2 * M_PI)
+      << ", \"max_damping_rate_per_s\": " << track_->maxDampingRate
       << ", \"section_start_m\": " << track_->sectionStart << ", \"section_end_m\": " << track_->sectionEnd
       << ", \"blend_length_m\": " << track_->blendLength << ", \"creep\": " << (creepOn_ ? "true" : "false")
       << ", \"equivalent_track\": {\"stiffness_N_m\": " << track_->equivalent.stiffness

@@ -24,6 +24,9 @@ public:
     void sample(const SimTK::State& state, CouplingSample& out) const override;
     void check(const SimTK::State& state) const override;
     std::vector<SecondOrderZBlock> secondOrderZ(const SimTK::State& state) const override;
+    LinearBlockBounds linearBlockBounds() const override {
+        return track_ ? LinearBlockBounds{track_->maxFrequency, track_->maxDampingRate} : LinearBlockBounds{};
+    }
     void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
                              const std::vector<double>& load, std::vector<double>& sigmaZZ,
                              std::vector<double>& uz) const override;

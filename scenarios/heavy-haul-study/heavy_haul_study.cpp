@@ -98,8 +98,9 @@ public:
             // RK3 at 6.25e-5 s, at a third of RK3's cost at 2.5e-4 s (docs/coupling.md, "Time
             // step and integrator"); the dynamic band ends at 300 Hz, ω·dt = 0.47.
             {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)"},
-            {"integrator", T::String, "verlet", 0, 0, {"verlet", "rk3"},
-             "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three"},
+            {"integrator", T::String, "auto", 0, 0, {"auto", "verlet", "rk3"},
+             "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three; auto: "
+             "Verlet where it is stable at the step for the track model, else RK3"},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
         };
     }

@@ -41,7 +41,7 @@ TEST(HeavyHaulStudyCases, ASingleDynamicSpeedGetsItsStaticReference) {
     EXPECT_EQ(cases[1].id, "30t_100kmh_seed1");
     EXPECT_FALSE(cases[1].quasiStatic);
     EXPECT_TRUE(cases[1].irregularity.enabled);
-    EXPECT_EQ(cases[1].integrator, "verlet");
+    EXPECT_EQ(cases[1].integrator, "auto");
 }
 
 TEST(HeavyHaulStudyCases, TheReferenceIsNotRepeatedWhenListed) {
