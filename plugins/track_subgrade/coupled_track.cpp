@@ -16,6 +16,28 @@ double CoupledTrack::blendWeight(double x) const {
     return t * t * (3.0 - 2.0 * t);
 }
 
+namespace {
+
+// Largest eigenvalue of a symmetric positive semi-definite matrix by power iteration (Golub &
+// Van Loan, Matrix Computations, §8.2.1): ‖D v‖ for unit v converges to it from below; 1e-6
+// relative is far finer than the stability check needs (it keeps a 10 % margin).
+double largestEigenvalue(const Eigen::MatrixXd& D) {
+    Eigen::VectorXd v = Eigen::VectorXd::Ones(D.rows()).normalized();
+    double estimate = 0.0;
+    for (int it = 0; it < 1000; ++it) {
+        const Eigen::VectorXd w = D * v;
+        const double norm = w.norm();
+        if (!(norm > 0.0)) break;
+        v = w / norm;
+        const bool converged = std::abs(norm - estimate) <= 1e-6 * norm;
+        estimate = norm;
+        if (converged) break;
+    }
+    return estimate;
+}
+
+} // namespace
+
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
                                  double blendLength, bool modalDamping) {
     CoupledTrack ct;
@@ -35,6 +57,7 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
         if ((D - D.transpose()).norm() > 1e-12 * D.norm())
             throw std::runtime_error("reduced track damping is not symmetric");
         ct.dampingLowerSingle = D.triangularView<Eigen::Lower>().toDenseMatrix().cast<float>();
+        ct.maxDampingRate = largestEigenvalue(D);
     }
 
     for (int r = 0; r < 2; ++r) {
@@ -76,25 +99,9 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
     ct.equivalent.damping = rate * ct.equivalent.mass;
     // Bounds for the integrators' stability check (framework/run/integrator_stability.h).
     ct.maxFrequency = nd > 0 ? std::sqrt(ct.omegaSquaredDynamic.maxCoeff()) : 0.0;
+    // (the dense block's largest eigenvalue was taken above; a diagonal's is its largest entry)
     double dampingRate = nd > 0 ? ct.dampingDiagonal.head(nd).maxCoeff() : 0.0;
-    if (!ct.modalDamping && nd > 0) {
-        // Largest eigenvalue of the symmetric positive semi-definite block by power iteration
-        // (Golub & Van Loan, Matrix Computations, §8.2.1): ‖D v‖ for unit v converges to it from
-        // below; 1e-6 relative is far finer than the check needs (it keeps a margin).
-        const Eigen::MatrixXd D = rm.damping.topLeftCorner(nd, nd);
-        Eigen::VectorXd v = Eigen::VectorXd::Ones(nd).normalized();
-        double estimate = 0.0;
-        for (int it = 0; it < 1000; ++it) {
-            const Eigen::VectorXd w = D * v;
-            const double norm = w.norm();
-            if (!(norm > 0.0)) break;
-            v = w / norm;
-            const bool converged = std::abs(norm - estimate) <= 1e-6 * norm;
-            estimate = norm;
-            if (converged) break;
-        }
-        dampingRate = std::max(dampingRate, estimate);
-    }
+    dampingRate = std::max(dampingRate, ct.maxDampingRate);
     if (ct.equivalent.mass > 0) {
         ct.maxFrequency = std::max(ct.maxFrequency, std::sqrt(ct.equivalent.stiffness / ct.equivalent.mass));
         dampingRate = std::max(dampingRate, ct.equivalent.damping / ct.equivalent.mass);
