@@ -34,14 +34,14 @@ struct Maxima {
     double sigma = 0, az = 0;
 };
 
-// Mean over seeds of the centreline maxima at one depth.
-Maxima meanAt(const nlohmann::json& summary, double speed, double depth) {
+// Mean over seeds of the maxima at one depth and lateral offset (default: the centreline).
+Maxima meanAt(const nlohmann::json& summary, double speed, double depth, double lateral = 0.0) {
     Maxima m;
     int n = 0;
     for (const auto& c : summary.at("cases")) {
         if (c.at("status") != "ok" || c.at("speed_kmh").get<double>() != speed) continue;
         for (const auto& p : c.at("probes"))
-            if (p.at("lateral_m").get<double>() == 0.0 &&
+            if (std::abs(p.at("lateral_m").get<double>() - lateral) < 1e-9 &&
                 std::abs(p.at("depth_m").get<double>() - depth) < 1e-9) {
                 m.sigma += p.at("max_sigma_zz_kPa").get<double>();
                 m.az += p.at("max_az_m_s2").get<double>();
@@ -120,16 +120,8 @@ TEST(Study30t, DepthProfileAgainstElasticEstimates) {
         return e;
     };
     for (double y : {0.0, 0.75}) {
-        auto ours = [&](double depth) {
-            double v = 0;
-            for (const auto& c : s.at("cases"))
-                if (c.at("status") == "ok" && c.at("speed_kmh").get<double>() == 5)
-                    for (const auto& p : c.at("probes"))
-                        if (p.at("lateral_m").get<double>() == y &&
-                            std::abs(p.at("depth_m").get<double>() - depth) < 1e-9)
-                            v = p.at("max_sigma_zz_kPa").get<double>();
-            return v;
-        };
+        // The static reference (one case): its maxima at this lateral offset.
+        auto ours = [&](double depth) { return meanAt(s, 5, depth, y).sigma; };
         const Estimate e07 = estimate(0.7, y), e3 = estimate(3.0, y), e9 = estimate(9.0, y);
         std::printf("lateral %.2f m, static sigma_zz kPa: depth 0.7 trackbed %.2f half-space <= %.2f "
                     "Odemark >= %.2f; 3.0 trackbed %.2f half-space <= %.2f Odemark >= %.2f; 9.0 trackbed "
