@@ -1,6 +1,6 @@
 // The independent elastic estimate used by the 30 t study test (half_space_train.h): the BOEF
 // shares of an axle carry the whole axle, the rectangle superposition is consistent with
-// Holl's corner form, far below the train a single axle acts as Boussinesq's point load, and
+// Holl's corner form, far below coinciding axles act as Boussinesq's point load, and
 // Odemark's equivalent depth transforms only the layers above the point.
 #include "half_space_train.h"
 
@@ -22,7 +22,7 @@ TEST(HalfSpaceTrain, RectangleCentreIsFourCornersAndOutsidePointsSubtract) {
                 1e-9 * q);
 }
 
-TEST(HalfSpaceTrain, FarBelowOneAxleIsAPointLoad) {
+TEST(HalfSpaceTrain, FarBelowCoincidingAxlesIsAPointLoad) {
     // One "car" whose two bogies coincide (centres 0 m apart), each with two axles 0.01 m
     // apart: four axles at one place, so at 40 m depth a point load 4P: σ = 3 (4P) / (2π z²). The footprints (2.6 m) and the BOEF spread
     // (a few metres) change it by O((spread / z)²) ≈ 1 %; the bound is 2 %.
