@@ -131,8 +131,8 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
                              c.coupling.c_str());
             auto coupling = registry.makeTrackCoupling(c.coupling);
             modelHash[key] = coupling->prepare(setup).modelHash;
-            if (!options.quiet && !coupling->summary().origin.empty())
-                std::fprintf(stderr, "track model: %s\n", coupling->summary().origin.c_str());
+            const std::string origin = coupling->summary().origin;
+            if (!options.quiet && !origin.empty()) std::fprintf(stderr, "track model: %s\n", origin.c_str());
         } catch (const InputError&) {
             throw; // bad input stops the sweep before any case runs (exit 2)
         } catch (const std::exception&) {

@@ -40,7 +40,7 @@ double largestEigenvalue(const Eigen::MatrixXd& D) {
 } // namespace
 
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
-                                 double fastenerSpacing, bool modalDamping) {
+                                 double fastenerSpacing, bool modalDamping, ModelStore* store) {
     CoupledTrack ct;
     ct.reduced = reduced;
     const track::ReducedModel& rm = *reduced;
@@ -82,7 +82,8 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
 
     // The equivalent track's oscillators stay inside the section's bounds, so these are the
     // bounds of everything integrated; the max() below only guards that.
-    ct.equivalent = equivalentTrackOfSection(rm, fastenerSpacing, ct.modalDamping, ct.maxFrequency, dampingRate);
+    ct.equivalent =
+        equivalentTrackOfSection(rm, fastenerSpacing, ct.modalDamping, ct.maxFrequency, dampingRate, store);
     ct.maxFrequency = std::max(ct.maxFrequency, ct.equivalent.maxFrequency());
     ct.maxDampingRate = std::max(dampingRate, ct.equivalent.maxDampingRate());
     return ct;

@@ -66,9 +66,11 @@ struct CoupledTrack {
 /// `modalDamping`: drop the off-diagonal terms of the reduced damping (the coupling through
 /// fastener dampers and boundary dashpots); cost per evaluation then falls from O(nd²) to
 /// O(nd). Its effect on the probe maxima is measured in tests/validation/coupled. The
-/// equivalent track is fitted to the section with the same damping.
+/// equivalent track is fitted to the section with the same damping, and kept in `store` (the
+/// host's; null: fitted here).
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
-                                 double fastenerSpacing, bool modalDamping);
+                                 double fastenerSpacing, bool modalDamping,
+                                 ModelStore* store = nullptr);
 
 /// Irregularity the wheels see: vertical (m, rail top higher = positive) per rail at x.
 using VerticalIrregularity = std::function<double(int rail, double x)>;

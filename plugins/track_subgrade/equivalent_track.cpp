@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <sstream>
 
 namespace trackbed::track_subgrade {
@@ -143,21 +141,11 @@ std::vector<RailPoint> equivalentTrackMatchPoints(const track::ReducedModel& rm,
     return {{0, mid}, {0, std::min(end, mid + 0.5 * fastenerSpacing)}};
 }
 
-EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& rm, double fastenerSpacing,
-                                         bool diagonalDamping, double maxFrequency,
-                                         double maxDampingRate) {
-    // Fits already made in this process (parallel cases on one track share one): the fit is a
-    // function of these inputs only.
-    static std::mutex mutex;
-    static std::map<std::string, EquivalentTrack> fitted;
-    std::ostringstream key;
-    key.precision(17);
-    key << rm.hash << ' ' << diagonalDamping << ' ' << fastenerSpacing << ' ' << maxFrequency << ' '
-        << maxDampingRate;
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = fitted.find(key.str());
-    if (it != fitted.end()) return it->second;
+namespace {
 
+EquivalentTrack fitEquivalentTrackOfSection(const track::ReducedModel& rm, double fastenerSpacing,
+                                            bool diagonalDamping, double maxFrequency,
+                                            double maxDampingRate) {
     EquivalentTrackFitSettings settings;
     settings.maxFrequency = maxFrequency;
     settings.maxDampingRate = maxDampingRate;
@@ -173,8 +161,26 @@ EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& rm, double f
     }
     EquivalentTrack eq = fitEquivalentTrack(omega, target, settings);
     eq.sectionStaticCompliance = 0.5 * (h(0, 0) + h(1, 0)).real();
-    fitted.emplace(key.str(), eq);
     return eq;
+}
+
+} // namespace
+
+EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& rm, double fastenerSpacing,
+                                         bool diagonalDamping, double maxFrequency,
+                                         double maxDampingRate, ModelStore* store) {
+    if (store == nullptr)
+        return fitEquivalentTrackOfSection(rm, fastenerSpacing, diagonalDamping, maxFrequency, maxDampingRate);
+    // The fit is a function of these inputs only: parallel cases on one track share one.
+    std::ostringstream key;
+    key.precision(17);
+    key << "track_subgrade/equivalent/" << rm.hash << ' ' << diagonalDamping << ' ' << fastenerSpacing
+        << ' ' << maxFrequency << ' ' << maxDampingRate;
+    return *std::static_pointer_cast<const EquivalentTrack>(
+        store->getOrMake(key.str(), [&]() -> std::shared_ptr<const void> {
+            return std::make_shared<const EquivalentTrack>(fitEquivalentTrackOfSection(
+                rm, fastenerSpacing, diagonalDamping, maxFrequency, maxDampingRate));
+        }));
 }
 
 double solveHertzOnCompliance(double compression, double compliance, double contactConstant, double guess) {

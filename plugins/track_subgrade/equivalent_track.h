@@ -20,6 +20,8 @@
 // Frame: vertical, z up; SI units, ω in rad/s.
 #pragma once
 
+#include "framework/api/model_store.h"
+
 #include "plugins/track_subgrade/section_receptance.h"
 #include "track/reduced_model.h"
 
@@ -97,10 +99,11 @@ std::vector<RailPoint> equivalentTrackMatchPoints(const track::ReducedModel& mod
 
 /// The section's receptance at equivalentTrackMatchPoints (mean of the two) and the fit, with
 /// the oscillators limited to the section's highest dynamic frequency and damping rate.
-/// Cached for the process by the model's hash (the fit costs about 2 s for the default track).
+/// Kept in `store` (the host's, shared by the process's cases; null: fitted every time) under
+/// the model's hash and the other inputs: the fit costs about 2 s for the default track.
 EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& model, double fastenerSpacing,
                                          bool diagonalDamping, double maxFrequency,
-                                         double maxDampingRate);
+                                         double maxDampingRate, ModelStore* store = nullptr);
 
 /// The load P (N, ≥ 0) of a wheel with free compression `compression` (m; what it would be if
 /// the track's quasi-static part did not deflect) on a quasi-static compliance `compliance`

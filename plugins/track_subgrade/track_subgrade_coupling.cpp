@@ -58,7 +58,8 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
         setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin);
     origin_ = origin.how;
     CoupledTrack ct = prepareCoupledTrack(
-        reduced, track::readTrackDescription(setup.trackFile).fastener.spacing, setup.modalDamping);
+        reduced, track::readTrackDescription(setup.trackFile).fastener.spacing, setup.modalDamping,
+        setup.models);
     ct.sectionLoaded = loadSection_;
     track_ = std::make_shared<CoupledTrack>(std::move(ct));
     PreparedTrack out;
@@ -66,7 +67,16 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     out.modelEnd = track_->sectionEnd;
     for (const auto& p : reduced->probes) out.probes.push_back({p.depth, p.lateral, p.x, p.label});
     out.modelHash = reduced->hash;
-    out.resolvedBandHz = resolvedBands(setup.trackFile, out.probes);
+    // The bands depend on the track description and the probes, both in the model's hash; the
+    // mesh they are read from is built once per process, not once per case.
+    auto computeBands = [&] { return resolvedBands(setup.trackFile, out.probes); };
+    out.resolvedBandHz =
+        setup.models == nullptr
+            ? computeBands()
+            : *std::static_pointer_cast<const std::vector<double>>(setup.models->getOrMake(
+                  "track_subgrade/resolved_bands/" + reduced->hash, [&]() -> std::shared_ptr<const void> {
+                      return std::make_shared<const std::vector<double>>(computeBands());
+                  }));
     out.resolvedBandBasis =
         "mesh: " + formatValue(kElementsPerWavelength) +
         " linear elements per shear wavelength in every element above the probe "

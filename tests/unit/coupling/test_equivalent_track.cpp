@@ -10,6 +10,8 @@
 
 #include "contact/hertz_contact.h"
 
+#include "framework/run/process_model_store.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +24,12 @@ using Complex = std::complex<double>;
 namespace {
 
 constexpr double kSpacing = 0.6; // tests/data/small-track.toml, [fastener] spacing
+
+// One store for the file, as the host keeps one per process: each fit is made once.
+ModelStore* store() {
+    static ProcessModelStore models;
+    return &models;
+}
 
 std::shared_ptr<const track::ReducedModel> smallTrack() {
     static const auto model = loadOrBuildReducedModel(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml",
@@ -103,7 +111,7 @@ TEST(SectionReceptance, DiagonalDampingPathEqualsTheHessenbergPath) {
 
 TEST(EquivalentTrack, MatchesTheSectionWithinTenPercentFromHalfToThreeHundredHertz) {
     const auto rm = smallTrack();
-    const CoupledTrack ct = prepareCoupledTrack(rm, kSpacing, false);
+    const CoupledTrack ct = prepareCoupledTrack(rm, kSpacing, false, store());
     const EquivalentTrack& eq = ct.equivalent;
     ASSERT_GT(eq.size(), 0);
     // 96 per octave: four times the fit's samples, so three in four lie between them.
@@ -133,7 +141,7 @@ TEST(EquivalentTrack, MatchesTheSectionWithinTenPercentFromHalfToThreeHundredHer
 
 TEST(EquivalentTrack, IsPassiveAndInsideTheSectionsStabilityBounds) {
     const auto rm = smallTrack();
-    const CoupledTrack ct = prepareCoupledTrack(rm, kSpacing, false);
+    const CoupledTrack ct = prepareCoupledTrack(rm, kSpacing, false, store());
     const EquivalentTrack& eq = ct.equivalent;
     for (int k = 0; k < eq.size(); ++k) {
         EXPECT_GT(eq.compliance[k], 0.0);
@@ -151,7 +159,7 @@ TEST(EquivalentTrack, IsPassiveAndInsideTheSectionsStabilityBounds) {
 TEST(EquivalentTrack, ItsEquationsHaveItsReceptance) {
     // Integrate one wheel's oscillators (the force element's equations) under F = cos ωt to a
     // steady state; the rail deflection Σ q + c₀F must be Re(H_eq(ω) e^{iωt}).
-    const CoupledTrack ct = prepareCoupledTrack(smallTrack(), kSpacing, false);
+    const CoupledTrack ct = prepareCoupledTrack(smallTrack(), kSpacing, false, store());
     const EquivalentTrack& eq = ct.equivalent;
     const EquivalentTrackDynamics dyn(eq);
     const int n = dyn.size();
@@ -196,9 +204,9 @@ TEST(EquivalentTrack, ItsEquationsHaveItsReceptance) {
 }
 
 TEST(EquivalentTrack, HandOverLengthIsFiveFastenerBays) {
-    EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.6, false).blendLength, 3.0);
-    EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.55, false).blendLength, 2.75);
-    CoupledTrack unloaded = prepareCoupledTrack(smallTrack(), 0.6, false);
+    EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.6, false, store()).blendLength, 3.0);
+    EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.55, false, store()).blendLength, 2.75);
+    CoupledTrack unloaded = prepareCoupledTrack(smallTrack(), 0.6, false, store());
     unloaded.sectionLoaded = false;
     EXPECT_EQ(unloaded.blendWeight(0.5 * (unloaded.sectionStart + unloaded.sectionEnd)), 0.0);
 }

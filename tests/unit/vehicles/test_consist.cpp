@@ -46,13 +46,7 @@ private:
 };
 
 void expectRefused(const std::string& consist, const std::vector<std::string>& fragments) {
-    try {
-        tv::loadConsist(consist);
-        ADD_FAILURE() << consist << ": accepted";
-    } catch (const trackbed::InputError& e) {
-        const std::string m = e.what();
-        for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
-    }
+    tv::testing::expectRefusedBy([](const std::string& path) { tv::loadConsist(path); }, consist, fragments);
 }
 
 } // namespace

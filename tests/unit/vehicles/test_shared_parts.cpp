@@ -100,13 +100,7 @@ int lineOf(const std::string& text, const std::string& fragment) {
 }
 
 void expectRefused(const std::string& file, const std::vector<std::string>& fragments) {
-    try {
-        tv::loadVehicle(file);
-        ADD_FAILURE() << file << ": accepted";
-    } catch (const trackbed::InputError& e) {
-        const std::string m = e.what();
-        for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
-    }
+    tv::testing::expectRefusedBy([](const std::string& path) { tv::loadVehicle(path); }, file, fragments);
 }
 
 } // namespace

@@ -1,6 +1,10 @@
 // The shipped vehicle descriptions, and helpers to derive broken variants from one of them.
 #pragma once
 
+#include "common/input_error.h"
+
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +12,19 @@
 #include <vector>
 
 namespace trackbed::vehicles::testing {
+
+/// Expects `load(file)` to refuse the file with an InputError whose message holds every
+/// fragment (file, line, key, value: whatever the caller needs to see named).
+template <class Load>
+void expectRefusedBy(Load load, const std::string& file, const std::vector<std::string>& fragments) {
+    try {
+        load(file);
+        ADD_FAILURE() << file << ": accepted";
+    } catch (const trackbed::InputError& e) {
+        const std::string m = e.what();
+        for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
+    }
+}
 
 inline std::vector<std::string> shippedVehicleFiles() {
     const std::string dir = std::string(TRACKBED_SOURCE_DIR) + "/vehicles/";
