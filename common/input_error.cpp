@@ -20,7 +20,8 @@ std::string composeMessage(const InputLocation& where, const std::string& value,
 
 InputError::InputError(const InputLocation& where, const std::string& value,
                        const std::string& expected)
-    : std::runtime_error(composeMessage(where, value, expected)) {}
+    : std::runtime_error(composeMessage(where, value, expected)), where_(where), value_(value),
+      expected_(expected), hasParts_(true) {}
 
 InputError::InputError(const std::string& fullMessage) : std::runtime_error(fullMessage) {}
 

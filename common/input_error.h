@@ -21,6 +21,19 @@ public:
     InputError(const InputLocation& where, const std::string& value, const std::string& expected);
     /// A message that is already complete (used for parse errors from a library).
     explicit InputError(const std::string& fullMessage);
+
+    /// The parts it was made from, so the plugin boundary can pass them on as plain strings
+    /// (framework/api/boundary_status.h); empty when made from a complete message.
+    bool hasParts() const { return hasParts_; }
+    const InputLocation& where() const { return where_; }
+    const std::string& value() const { return value_; }
+    const std::string& expected() const { return expected_; }
+
+private:
+    InputLocation where_;
+    std::string value_;
+    std::string expected_;
+    bool hasParts_ = false;
 };
 
 /// A numerical fault during a run (NaN, failed factorisation, lost contact for too long…).

@@ -4,10 +4,16 @@
 //        TRACKBED_PLUGIN_PATH=<build>/plugins trackbed run speed-ladder --set speeds_kmh=60,80
 // Shows: the smallest useful scenario — one parameter, one case per speed, a report that
 //        writes one Markdown table — and the one registration line at the foot of the file.
-#include "framework/api/scenario.h"
+//        Errors are thrown as anywhere in trackbed (InputError for bad input); they reach
+//        trackbed as a code and a message naming this plugin (docs/plugins.md, "Errors").
 #include "framework/api/plugin_api.h"
+#include "framework/api/scenario.h"
 
+#include "common/input_error.h"
+
+#include <cmath>
 #include <fstream>
+#include <set>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -32,10 +38,17 @@ public:
         return {speeds};
     }
 
-    // 2. One case per speed; everything else fixed.
+    // 2. One case per speed; everything else fixed. A case folder is named after its speed,
+    //    so speeds must be whole and distinct: anything else is bad input (exit code 2).
     std::vector<trackbed::CaseSpec> cases(const trackbed::ParameterSet& params) const override {
         std::vector<trackbed::CaseSpec> all;
+        std::set<double> seen;
         for (double speed : params.numbers("speeds_kmh")) {
+            if (speed != std::floor(speed) || !seen.insert(speed).second) {
+                throw trackbed::InputError(
+                    trackbed::InputLocation{"scenario parameters", 0, "speeds_kmh"},
+                    trackbed::formatValue(speed), "whole speeds in km/h, each once");
+            }
             trackbed::CaseSpec one;
             one.id = "v" + std::to_string(static_cast<int>(speed)) + "kmh";
             one.coupling = "track_subgrade"; // the force plugin the case runs on (trackbed list)
@@ -65,10 +78,10 @@ public:
     }
 };
 
-// 4. Registration: one function, named in the macro at the foot of the file.
+// 4. Registration: one function, named in the macro at the foot of the file. addScenario<>
+//    wraps the scenario so that what it throws is caught here, in the plugin.
 void registerSpeedLadder(trackbed::Registry& registry) {
-    registry.addScenario("speed-ladder", "example: one train at a ladder of speeds",
-                         [] { return std::make_unique<SpeedLadder>(); });
+    registry.addScenario<SpeedLadder>("speed-ladder", "example: one train at a ladder of speeds");
 }
 
 } // namespace

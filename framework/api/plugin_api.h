@@ -19,11 +19,12 @@
 // Use, at the foot of the plugin's one source file that registers:
 //
 //     void registerMyPlugin(trackbed::Registry& registry) {
-//         registry.addScenario("my-study", "what it runs",
-//                              [] { return std::make_unique<MyStudy>(); });
+//         registry.addScenario<MyStudy>("my-study", "what it runs");
 //     }
 //     TRACKBED_REGISTER_PLUGIN("my-plugin", registerMyPlugin)
 //
+// addScenario / addTrackCoupling wrap the objects in ports whose methods catch every exception
+// inside the plugin (registry.h, boundary_status.h): errors reach the host as codes and text.
 // A plugin keeps no mutable global state and registers nothing from static constructors.
 #pragma once
 
@@ -32,7 +33,9 @@
 #include "framework/api/build_tag.h"
 #include "framework/api/registry.h"
 #include "framework/api/scenario.h"
+#include "framework/api/scenario_port.h"
 #include "framework/api/track_coupling.h"
+#include "framework/api/track_coupling_port.h"
 
 #include <cstddef>
 #include <cstdio>

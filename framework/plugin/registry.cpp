@@ -2,8 +2,9 @@
 #include "framework/api/registry.h"
 
 #include "common/input_error.h"
-#include "framework/api/scenario.h"
-#include "framework/api/track_coupling.h"
+#include "framework/plugin/boundary_error.h"
+#include "framework/plugin/scenario_proxy.h"
+#include "framework/plugin/track_coupling_proxy.h"
 
 #include <algorithm>
 #include <cassert>
@@ -95,16 +96,18 @@ std::string joined(const std::vector<std::string>& names) {
 } // namespace
 
 struct Registry::Impl {
-    std::map<std::string, Registered<ScenarioFactory>> scenarios;
-    std::map<std::string, Registered<TrackCouplingFactory>> couplings;
+    std::map<std::string, Registered<ScenarioPortFactory>> scenarios;
+    std::map<std::string, Registered<TrackCouplingPortFactory>> couplings;
     std::string currentPluginName = kBuiltIn;
     std::string currentPluginFile;
     std::vector<std::pair<std::string, std::string>> loadFailures; // file, message
 
-    template <class Object, class Factory>
-    std::unique_ptr<Object> make(const std::map<std::string, Registered<Factory>>& table,
-                                 RegistryKind kind, const std::string& key,
-                                 const std::string& name) const {
+    // The plugin's factory makes a port (catching on its side); the caller gets a Proxy of the
+    // port, whose errors start with what it is and where it came from.
+    template <class Proxy, class Factory>
+    std::unique_ptr<Proxy> make(const std::map<std::string, Registered<Factory>>& table,
+                                RegistryKind kind, const std::string& key,
+                                const std::string& name) const {
         auto found = table.find(name);
         if (found == table.end()) {
             std::string expected = "one of the registered names: " + joined(namesOf(table));
@@ -116,35 +119,29 @@ struct Registry::Impl {
             throw InputError(InputLocation{"command line", 0, key}, name, expected);
         }
         const Registered<Factory>& registered = found->second;
-        std::unique_ptr<Object> object;
-        try {
-            object = registered.factory();
-        } catch (const InputError&) {
-            throw;
-        } catch (const std::exception& error) {
-            throw std::runtime_error(std::string(toString(kind)) + " '" + name + "' of " +
-                                     origin(registered.entry) +
-                                     " could not be made: " + error.what());
+        const std::string described =
+            std::string(toString(kind)) + " '" + name + "' of " + origin(registered.entry);
+        BoundaryStatus status;
+        auto port = registered.factory(status);
+        throwIfFailed(status, described + " could not be made");
+        if (!port) {
+            throw std::runtime_error(described + ": its factory returned nothing");
         }
-        if (!object) {
-            throw std::runtime_error(std::string(toString(kind)) + " '" + name + "' of " +
-                                     origin(registered.entry) + ": its factory returned nothing");
-        }
-        return object;
+        return std::make_unique<Proxy>(std::move(port), described);
     }
 };
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {}
 Registry::~Registry() = default;
 
-void Registry::addScenario(const std::string& name, const std::string& help,
-                           ScenarioFactory factory) {
+void Registry::addScenarioPort(const std::string& name, const std::string& help,
+                               ScenarioPortFactory factory) {
     add(impl_->scenarios, RegistryKind::Scenario, name, help, std::move(factory),
         impl_->currentPluginName, impl_->currentPluginFile);
 }
 
-void Registry::addTrackCoupling(const std::string& name, const std::string& help,
-                                TrackCouplingFactory factory) {
+void Registry::addTrackCouplingPort(const std::string& name, const std::string& help,
+                                    TrackCouplingPortFactory factory) {
     add(impl_->couplings, RegistryKind::TrackCoupling, name, help, std::move(factory),
         impl_->currentPluginName, impl_->currentPluginFile);
 }
@@ -158,12 +155,12 @@ bool Registry::hasTrackCoupling(const std::string& name) const {
 }
 
 std::unique_ptr<Scenario> Registry::makeScenario(const std::string& name) const {
-    return impl_->make<Scenario>(impl_->scenarios, RegistryKind::Scenario, "scenario", name);
+    return impl_->make<ScenarioProxy>(impl_->scenarios, RegistryKind::Scenario, "scenario", name);
 }
 
 std::unique_ptr<TrackCoupling> Registry::makeTrackCoupling(const std::string& name) const {
-    return impl_->make<TrackCoupling>(impl_->couplings, RegistryKind::TrackCoupling,
-                                      "track coupling", name);
+    return impl_->make<TrackCouplingProxy>(impl_->couplings, RegistryKind::TrackCoupling,
+                                           "track coupling", name);
 }
 
 std::vector<RegistryEntry> Registry::entries() const {

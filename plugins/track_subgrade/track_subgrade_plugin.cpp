@@ -7,10 +7,9 @@
 namespace {
 
 void registerTrackSubgrade(trackbed::Registry& registry) {
-    registry.addTrackCoupling(
+    registry.addTrackCoupling<trackbed::track_subgrade::TrackSubgradeCoupling>(
         "track_subgrade",
-        "Reduced 3D FE track–subgrade model coupled through Hertz contact with irregularity",
-        [] { return std::make_unique<trackbed::track_subgrade::TrackSubgradeCoupling>(); });
+        "Reduced 3D FE track–subgrade model coupled through Hertz contact with irregularity");
 }
 
 } // namespace

@@ -178,9 +178,8 @@ public:
 };
 
 void registerHeavyHaulStudy(Registry& registry) {
-    registry.addScenario("heavy-haul-study",
-                         "The heavy-haul subgrade study (23–30 t, 5–100 km/h, 18 depths)",
-                         [] { return std::make_unique<HeavyHaulStudy>(); });
+    registry.addScenario<HeavyHaulStudy>(
+        "heavy-haul-study", "The heavy-haul subgrade study (23–30 t, 5–100 km/h, 18 depths)");
 }
 
 } // namespace

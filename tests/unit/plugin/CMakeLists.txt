@@ -51,12 +51,19 @@ target_compile_definitions(test_debug_containers PRIVATE TEST_DEBUG_CONTAINERS _
 set(test_plugins test_good test_old_generation test_wrong_api_version test_wrong_build_tag test_throwing
   test_no_entry test_changed_api test_debug_containers)
 
+# A plugin that throws each kind of exception from a scenario, a coupling and a factory (the
+# boundary test); in a directory of its own so the load-all test above sees only its plugins.
+set(BOUNDARY_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/boundary_plugins")
+trackbed_add_plugin(test_faulty SOURCES faulty_plugin.cpp
+  OUTPUT_DIRECTORY "${BOUNDARY_PLUGIN_DIR}" NO_INSTALL)
+
 trackbed_add_gtest(test_plugin_host LABEL unit
-  SOURCES test_plugin_host.cpp test_registry.cpp
+  SOURCES test_plugin_host.cpp test_registry.cpp test_plugin_boundary.cpp
   LIBRARIES trackbed_framework)
 target_compile_definitions(test_plugin_host PRIVATE TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+  BOUNDARY_PLUGIN_DIR="${BOUNDARY_PLUGIN_DIR}"
   CHANGED_API_VERSION_HEADER="${changed_api_dir}/api_version.h")
-add_dependencies(test_plugin_host ${test_plugins})
+add_dependencies(test_plugin_host ${test_plugins} test_faulty)
 
 # The out-of-tree example, built against an installed trackbed. See out_of_tree_test.cmake.
 # It needs the install rules; the top-level CMakeLists.txt includes them too (include_guard
