@@ -11,7 +11,8 @@
 #   <libdir>/cmake/trackbed/                              (this package)
 #   include/trackbed/<folder>/*.h                         (#include "<folder>/<file>.h")
 #   include/trackbed/framework/api/api_version.h          (generated: TrackbedApiVersion.cmake)
-#   share/trackbed/vehicles/*.urdf, share/trackbed/tracks/*.toml
+#   share/trackbed/vehicles/*.urdf (with common/*.urdf, the parts they include, and
+#   consists/*.toml), share/trackbed/tracks/*.toml
 include_guard(GLOBAL)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -57,6 +58,10 @@ install(FILES "${TRACKBED_API_VERSION_HEADER}"
 file(GLOB _trackbed_vehicles CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/vehicles/*.urdf")
 file(GLOB _trackbed_tracks CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tracks/*.toml")
 install(FILES ${_trackbed_vehicles} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/vehicles")
+file(GLOB _trackbed_vehicle_parts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/vehicles/common/*.urdf")
+file(GLOB _trackbed_consists CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/vehicles/consists/*.toml")
+install(FILES ${_trackbed_vehicle_parts} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/vehicles/common")
+install(FILES ${_trackbed_consists} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/vehicles/consists")
 install(FILES ${_trackbed_tracks} DESTINATION "${CMAKE_INSTALL_DATADIR}/trackbed/tracks")
 
 # The package: config (re-finds the dependencies), version, the plugin helper.

@@ -12,7 +12,8 @@ endif()
 
 set(FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(P ${PROJECT_SOURCE_DIR})
-set(COMMON_SOURCES ${P}/common/input_error.cpp ${P}/common/text_encoding.cpp ${P}/common/toml_input.cpp)
+set(COMMON_SOURCES ${P}/common/fnv1a.cpp ${P}/common/input_error.cpp ${P}/common/text_encoding.cpp
+  ${P}/common/toml_input.cpp)
 
 # trackbed_add_fuzzer(NAME SOURCES ... [LIBRARIES ...])
 function(trackbed_add_fuzzer NAME)
@@ -43,7 +44,7 @@ trackbed_add_fuzzer(fuzz_track_description
   SOURCES fuzz_track_description.cpp ${P}/track/track_description.cpp)
 trackbed_add_fuzzer(fuzz_vehicle_urdf
   SOURCES fuzz_vehicle_urdf.cpp ${P}/vehicles/vehicle_description.cpp
-          ${P}/vehicles/urdf_rail_tags.cpp
+          ${P}/vehicles/urdf_rail_tags.cpp ${P}/vehicles/urdf_expansion.cpp
   LIBRARIES Eigen3::Eigen urdfdom::urdfdom_model trackbed::tinyxml)
 trackbed_add_fuzzer(fuzz_irregularity_spec
   SOURCES fuzz_irregularity_spec.cpp ${P}/contact/irregularity.cpp

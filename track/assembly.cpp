@@ -1,17 +1,18 @@
 #include "track/assembly.h"
 
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "track/beam_element.h"
 #include "track/embankment_mesher.h"
 #include "track/hexahedron_element.h"
 #include "track/isotropic_elasticity.h"
+#include "track/model_definition.h"
 #include "track/probe_recovery.h"
 #include "track/spring_damper_element.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cstring>
-#include <sstream>
 #include <unordered_map>
 
 namespace trackbed::track {
@@ -111,9 +112,7 @@ struct HexKey {
 };
 struct HexKeyHash {
     size_t operator()(const HexKey& k) const {
-        size_t h = 1469598103934665603ull;
-        for (long long x : k.v) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
-        return h;
+        return static_cast<size_t>(Fnv1a64().add(k.v.data(), sizeof k.v).value());
     }
 };
 
@@ -267,12 +266,7 @@ FullModel assembleFullModel(const TrackMesh& mesh, const TrackDescription& d,
     model.probes = probes;
     buildProbeRows(mesh, d, dofs, model);
 
-    std::ostringstream def;
-    def.precision(17);
-    def << definitionText(d) << "probes = " << probes.size() << "\n";
-    for (const auto& p : probes) def << "probe = " << p.depth << " " << p.lateral << " " << p.x << "\n";
-    def << "probe_szz_recovery = mid-height linear\n"; // track/probe_recovery.h
-    model.definition = def.str();
+    model.definition = fullModelDefinition(d, probes);
     return model;
 }
 

@@ -2,6 +2,7 @@
 #include "track/model_reduction.h"
 
 #include "common/input_error.h"
+#include "track/model_definition.h"
 #include "track/sparse_solver.h"
 
 #include <Eigen/Eigenvalues>
@@ -9,8 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,9 +22,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// Bumped whenever the algorithm or the ReducedModel layout changes, so old caches miss.
-constexpr const char* reductionFormat = "trackbed-reduction-ldr-2";
 
 // Columns per sparse-times-dense product: bounds the temporaries to n × 32 (a Krylov block
 // has up to 200 columns; at 300 000 DOF each n × 200 temporary is 0.5 GB).
@@ -158,25 +154,6 @@ std::string ReductionSettings::describe() const {
     for (double f : shiftFrequenciesHz) s << f << " ";
     s << "\n";
     return s.str();
-}
-
-std::string reductionHash(const FullModel& full, const ReductionSettings& settings) {
-    // FNV-1a, 64 bit (Fowler–Noll–Vo; offset basis and prime from the reference description).
-    std::uint64_t h = 14695981039346656037ull;
-    auto mix = [&h](const std::string& text) {
-        for (unsigned char c : text) {
-            h ^= c;
-            h *= 1099511628211ull;
-        }
-    };
-    mix(reductionFormat);
-    mix("\n--definition--\n");
-    mix(full.definition);
-    mix("\n--settings--\n");
-    mix(settings.describe());
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
 }
 
 ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings,
@@ -477,7 +454,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         red.quasiStaticProbeDisplacementZ.resize(0, m0);
     }
 
-    red.hash = reductionHash(full, settings);
+    red.hash = reducedModelDefinition(full.definition, settings).key;
     red.method = "load-dependent Ritz, " + std::to_string(m0) + " static + " +
                  std::to_string(stats.krylovVectors) + " Krylov (" +
                  std::to_string(Z.size()) + " blocks at " + std::to_string(shifts.size()) +

@@ -6,6 +6,7 @@
 #include "framework/run/integrator_stability.h"
 #include "framework/run/process_model_store.h"
 
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "common/zero_phase_low_pass.h"
 #include "framework/api/result_columns.h"
@@ -42,23 +43,24 @@ constexpr double kmhToMs = 1.0 / 3.6;
 constexpr double kDefaultTimeStep = 2.5e-4;
 
 // Low-pass cut-offs whose acceleration maxima are reported beside the unfiltered ones:
-// 100 Hz, the band in which the reduced model's accelerations are verified against full
-// order (docs/reduction.md) and which the depth mesh resolves; 50, 20 and 10 Hz show how the
-// maxima split by frequency (docs/results-30t.md, "Acceleration with depth").
+// 100 Hz, the band in which the reduced model was checked under smooth moving loads
+// (docs/reduction.md); 50, 20 and 10 Hz show how the maxima split by frequency
+// (docs/results-30t.md, "Acceleration with depth"). What a probe's result is verified to is
+// its own resolved band (PreparedTrack::resolvedBandHz), reported beside these.
 constexpr double kAccelerationLowPassHz[] = {100.0, 50.0, 20.0, 10.0};
 
 // FNV-1a, 64 bit (Fowler–Noll–Vo, IETF draft-eastlake-fnv): a change detector, not security.
 std::string fileFingerprint(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "unreadable";
-    std::uint64_t h = 1469598103934665603ULL;
-    for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
-        h ^= static_cast<unsigned char>(*it);
-        h *= 1099511628211ULL;
-    }
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-    return text;
+    return fileFnv1a64Hex(path).value_or("unreadable");
+}
+
+/// Every file a vehicle description was read from (it may include shared parts), with its
+/// fingerprint: an edit to any of them changes the results.
+nlohmann::json vehicleFingerprints(const vehicles::VehicleDescription& v) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& f : v.sourceFiles) out[f] = fileFingerprint(f);
+    if (v.sourceFiles.empty()) out[v.file] = fileFingerprint(v.file);
+    return out;
 }
 
 // ---- maxima -------------------------------------------------------------------------------
@@ -119,36 +121,6 @@ void lowPassMaxima(const Eigen::MatrixXd& azHistory, double outputRateHz,
 vehicles::Consist loadCaseConsist(const CaseSpec& spec) {
     if (!spec.consistFile.empty()) return vehicles::loadConsist(spec.consistFile);
     return vehicles::uniformConsist(vehicles::loadVehicle(spec.vehicleFile), spec.cars);
-}
-
-/// A static wheel load of the train: its rail, its distance behind the front wheelset and
-/// its load (N, downward on the rail).
-struct StaticWheel {
-    int rail = 0;
-    double distanceBehindFront = 0.0;
-    double load = 0.0;
-};
-
-std::vector<StaticWheel> staticWheels(const vehicles::Consist& consist) {
-    std::vector<std::pair<double, StaticWheel>> all; // (x relative to car 0 centre, wheel)
-    const std::vector<double> centres = consist.carCentreOffsets();
-    for (size_t c = 0; c < consist.cars.size(); ++c) {
-        const vehicles::VehicleDescription& v = *consist.cars[c].vehicle;
-        const vehicles::StaticLoads loads = vehicles::calcStaticLoads(v);
-        for (int i = 0; i < 4; ++i) {
-            const double x = centres[c] + v.bodies[v.wheelsets[i].body].designPosition[0];
-            for (int side = 0; side < 2; ++side)
-                all.push_back({x, StaticWheel{side, 0.0, loads.wheelLoad[i][side]}});
-        }
-    }
-    double front = -1e300;
-    for (const auto& a : all) front = std::max(front, a.first);
-    std::vector<StaticWheel> out;
-    for (auto& a : all) {
-        a.second.distanceBehindFront = front - a.first;
-        out.push_back(a.second);
-    }
-    return out;
 }
 
 /// Where the train starts and how far it runs (track x, m).
@@ -257,7 +229,7 @@ RunRecord runQuasiStatic(const CaseSpec& spec, const TrackCoupling& coupling,
         throw InputError(InputLocation{"case " + spec.id, 0, "coupling"}, "\"" + spec.coupling + "\"",
                          "a coupling with a quasi-static response for a quasi-static case");
     }
-    const std::vector<StaticWheel> wheels = staticWheels(consist);
+    const std::vector<vehicles::StaticWheel> wheels = vehicles::calcStaticWheels(consist);
     const double speed = spec.speedKmh * kmhToMs;
     const double dx = spec.geometry.quasiStaticStep;
     RunRecord rec;
@@ -272,7 +244,7 @@ RunRecord runQuasiStatic(const CaseSpec& spec, const TrackCoupling& coupling,
         load.clear();
         for (const auto& w : wheels) {
             rail.push_back(w.rail);
-            x.push_back(front - w.distanceBehindFront);
+            x.push_back(front - w.distanceBehindLead);
             load.push_back(w.load);
         }
         response->staticProbeResponse(rail, x, load, sigma, uz);
@@ -442,10 +414,25 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     nlohmann::json j;
     j["coupling"] = spec.coupling;
     j["vehicle"] = spec.vehicleFile;
-    j["vehicle_fnv"] = fileFingerprint(spec.vehicleFile);
+    if (!spec.vehicleFile.empty()) {
+        try {
+            j["vehicle_fnv"] = vehicleFingerprints(vehicles::loadVehicle(spec.vehicleFile));
+        } catch (const std::exception&) {
+            j["vehicle_fnv"] = fileFingerprint(spec.vehicleFile); // the run itself says why
+        }
+    }
     if (!spec.consistFile.empty()) {
         j["consist"] = spec.consistFile;
         j["consist_fnv"] = fileFingerprint(spec.consistFile);
+        // The consist names vehicle files: their contents define the results as well.
+        nlohmann::json cars = nlohmann::json::object();
+        try {
+            for (const auto& car : vehicles::loadConsist(spec.consistFile).cars)
+                cars.update(vehicleFingerprints(*car.vehicle));
+        } catch (const std::exception&) {
+            cars = "unreadable"; // the run itself reports why
+        }
+        j["consist_vehicles_fnv"] = cars;
     }
     j["track"] = spec.trackFile;
     j["track_fnv"] = fileFingerprint(spec.trackFile);
@@ -511,7 +498,8 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         // 3. Where the train starts and ends.
         const double trainLength = [&] {
             double span = 0.0;
-            for (const auto& w : staticWheels(consist)) span = std::max(span, w.distanceBehindFront);
+            for (const auto& w : vehicles::calcStaticWheels(consist))
+                span = std::max(span, w.distanceBehindLead);
             return span;
         }();
         const TrainPlacement place = placeTrain(spec, track, trainLength);

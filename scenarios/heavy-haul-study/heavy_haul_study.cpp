@@ -67,6 +67,10 @@ public:
              "whether or not `speeds` lists it; the other speeds must be faster"},
             {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)"},
             {"cars", T::Integer, "8", 1, 20, {}, "cars per train"},
+            {"consist", T::String, "", 0, 0, {},
+             "a consist file (name in vehicles/consists/ or path) for a mixed train, e.g. a "
+             "locomotive and wagons; replaces wagon-<load>t × cars; axle_loads must then list "
+             "one value, the label of its tables"},
             {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)"},
             {"coupling", T::String, "track_subgrade", 0, 0, {},
              "the track model the train runs on: a registered coupling (trackbed list); "
@@ -75,9 +79,10 @@ public:
              "false: every run on a smooth track (checks and studies of the track alone)"},
             {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity"},
             // The study names the Sato spectrum but not its A. Published range 4.15e-8 … 5e-7
-            // (reference/VALIDATION_DATA.md §1.2). Calibrated: of the range's two ends, 5e-7
-            // brings the 30 t, 100 km/h bedding-surface acceleration to the study's (8.3 against
-            // 7.22 m/s², seed 1); 4.15e-8 gives 2.65 (docs/results-30t.md, "Calibration").
+            // (docs/reference/irregularity-spectra.md §3.1). Calibrated: of the range's two
+            // ends, 5e-7 brings the 30 t, 100 km/h bedding-surface acceleration to the study's
+            // (8.3 against 7.22 m/s², seed 1); 4.15e-8 gives 2.65 (docs/results-30t.md,
+            // "Calibration").
             {"sato_A", T::Number, "5e-7", 0, 1e-5, {},
              "Sato short-wave coefficient (m²·rad/m); published range 4.15e-8 … 5e-7"},
             {"static_method", T::String, "quasi-static", 0, 0, {"quasi-static", "dynamic"},
@@ -113,6 +118,14 @@ public:
                                  "whole numbers");
         const std::string track =
             requireDataFile(DataKind::Track, p.string("track"), "scenario parameters", "track");
+        const std::string consist =
+            p.string("consist").empty()
+                ? ""
+                : requireDataFile(DataKind::Consist, p.string("consist"), "scenario parameters", "consist");
+        if (!consist.empty() && loads.size() != 1)
+            throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                             std::to_string(loads.size()) + " values",
+                             "one axle load (the label of a consist's tables) when consist is set");
         // The static reference (the study's 5 km/h run) first, then the dynamic speeds.
         const double referenceSpeed = p.number("reference_speed");
         std::vector<double> caseSpeeds{referenceSpeed};
@@ -137,7 +150,9 @@ public:
             }
             const std::string wagon = "wagon-" + numberText(load) + "t";
             const std::string vehicle =
-                requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads");
+                consist.empty()
+                    ? requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads")
+                    : "";
             for (double v : caseSpeeds) {
                 const bool reference = v == referenceSpeed;
                 const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : seeds;
@@ -149,6 +164,7 @@ public:
                     c.id = id.str();
                     c.coupling = p.string("coupling");
                     c.vehicleFile = vehicle;
+                    c.consistFile = consist;
                     c.cars = static_cast<int>(p.integer("cars"));
                     c.speedKmh = v;
                     c.axleLoadT = load;

@@ -3,6 +3,7 @@
 #include "vehicles/static_loads.h"
 #include "vehicles/vehicle_description.h"
 #include "vehicles/consist.h"
+#include "vehicles/urdf_expansion.h"
 #include "common/input_error.h"
 #include "vehicle_files.h"
 
@@ -13,7 +14,6 @@
 #include <map>
 
 namespace tv = trackbed::vehicles;
-using tv::testing::readFile;
 using tv::testing::removeBlock;
 using tv::testing::replaceFirst;
 
@@ -22,7 +22,7 @@ namespace {
 struct TableRow {
     double axleSpacing, bogieCentres, length, weightPerMetre;
 };
-// PAPER_MODEL.md, Table 1 (the last row is weight per metre in kN/m).
+// The study's Table 1, docs/reference/study-model.md §3 (the last row is weight per metre in kN/m).
 const std::map<std::string, TableRow> kTable1 = {
     {"wagon-23t", {1.83, 9.21, 13.976, 64.51}},
     {"wagon-25t", {1.83, 8.20, 12.000, 81.67}},
@@ -30,7 +30,9 @@ const std::map<std::string, TableRow> kTable1 = {
     {"wagon-30t", {1.86, 9.926, 13.650, 86.15}},
 };
 
-std::string wagon25() { return readFile(std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-25t.urdf"); }
+// The shipped 25 t wagon as one self-contained document (its shared parts inserted; printed
+// by TinyXML, so empty elements end in " />"): broken variants of it are parsed from text.
+std::string wagon25() { return tv::expandVehicleFile(std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-25t.urdf").text; }
 
 // Expects parseVehicle to throw an InputError whose message contains every fragment.
 void expectRefused(const std::string& text, const std::vector<std::string>& fragments) {
@@ -78,7 +80,7 @@ TEST(VehicleDescription, StaticWheelLoadsAreHalfTheAxleLoad) {
         const auto loads = tv::calcStaticLoads(v);
         const double expected = v.axleLoadTonnes * 1000.0 * tv::kStandardGravity / 2.0;
         for (const auto& w : loads.wheelLoad)
-            for (double p : w) EXPECT_NEAR(p, expected, 1e-3 * expected) << file; // the 0.1 %
+            for (double p : w) EXPECT_NEAR(p, expected, 1e-3 * expected) << file; // 0.1 %: docs/reference/acceptance-bounds.md §4.1
         double preloadSecondary = 0;
         for (size_t e = 0; e < v.suspensions.size(); ++e)
             if (v.suspensions[e].stage == tv::SuspensionStage::Secondary) preloadSecondary += loads.suspensionPreload[e];
@@ -96,7 +98,7 @@ TEST(VehicleDescription, RefusesMissingInertial) {
 }
 
 TEST(VehicleDescription, RefusesNegativeMass) {
-    expectRefused(replaceFirst(wagon25(), "<mass value=\"1516\"/>", "<mass value=\"-1516\"/>"),
+    expectRefused(replaceFirst(wagon25(), "<mass value=\"1516\" />", "<mass value=\"-1516\" />"),
                   {"bogie_front", "<mass>", "-1516", "positive mass"});
 }
 
@@ -123,7 +125,7 @@ TEST(VehicleDescription, RefusesMisspeltRailTag) {
 TEST(VehicleDescription, RefusesMissingRailTag) {
     expectRefused(removeBlock(wagon25(), "<rail:vehicle ", "/>"), {"<robot>", "rail:vehicle"});
     expectRefused(removeBlock(wagon25(), "<rail:wheelset link=\"wheelset_3\"", "/>"), {"3 <rail:wheelset>", "exactly 4"});
-    expectRefused(replaceFirst(wagon25(), " cz=\"3000\"/>", "/>"), {"<rail:suspension>", "cz", "missing"});
+    expectRefused(replaceFirst(wagon25(), " cz=\"3000\" />", " />"), {"<rail:suspension>", "cz", "missing"});
 }
 
 TEST(VehicleDescription, RefusesInconsistentDeclaredFigures) {
