@@ -1,4 +1,4 @@
-// ModelStore: models shared between the cases of one process (for the track_subgrade coupling:
+// ModelStore: models shared between the cases of one process (for a reduced FE coupling:
 // reduced track models, hundreds of MB each, loaded once and read by every case on that
 // track). The host owns the store and outlives every case; a coupling receives it in its
 // CouplingSetup and keeps no model cache of its own (plugins keep no mutable global state).

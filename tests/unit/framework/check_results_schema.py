@@ -127,7 +127,10 @@ def every_required_key_is_required(validator, document, path, what):
 # Keys the format marks "present only when …" (docs/results-format.md), per object path.
 OPTIONAL = {
     (): ("consist", "tags", "time_step_s", "time_step_requested_s", "timing", "wall_time_s"),
-    ("inputs",): ("consist", "consist_fnv"),
+    ("inputs",): ("consist", "consist_fnv", "consist_vehicles_fnv", "vehicle_fnv"),
+    # Per probe: present when the coupling states a resolved band (and, for the maximum,
+    # in dynamic cases only).
+    ("probes",): ("resolved_band_Hz", "max_az_resolved_m_s2"),
 }
 
 NUMBER = r"(-?[0-9]+(?:\.[0-9]+)?(?:e[+-][0-9]+)?)"
