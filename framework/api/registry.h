@@ -1,6 +1,6 @@
 // Registry: the named implementations that plugins provide — scenarios and track couplings —
 // and the factories that make them. Plugins fill it from their entry point (plugin_api.h);
-// the run loop asks it for objects by name: `host.registry().makeScenario("heavy-haul-study")`.
+// the run loop asks it for objects by name: `host.registry().makeScenario("my-study")`.
 //
 // The boundary: addScenario / addTrackCoupling are templates, so they are compiled in the
 // plugin that calls them. They wrap the plugin's factory, and every object it makes, in a port

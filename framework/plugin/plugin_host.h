@@ -2,7 +2,7 @@
 //
 //   trackbed::PluginHost& host = trackbed::PluginHost::instance();
 //   host.loadAll();                                   // every plugin on pluginSearchPath()
-//   auto scenario = host.registry().makeScenario("heavy-haul-study");
+//   auto scenario = host.registry().makeScenario("my-study");
 //
 // Loading one file (load()):
 //   dlopen(RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE) → dlsym("trackbed_plugin_entry") → call it →
