@@ -17,6 +17,8 @@
 #pragma once
 
 #include "framework/api/boundary_status.h"
+#include "framework/api/scenario_port.h"
+#include "framework/api/track_coupling_port.h"
 
 #include <functional>
 #include <memory>
@@ -26,15 +28,6 @@
 #include <vector>
 
 namespace trackbed {
-
-// Complete where a plugin registers (plugin_api.h includes scenario_port.h and
-// track_coupling_port.h), so that host code that only looks things up need not see Simbody.
-class Scenario;
-class TrackCoupling;
-class ScenarioPort;
-class TrackCouplingPort;
-class ScenarioAdapter;
-class TrackCouplingAdapter;
 
 /// What a plugin may register: any callable that returns a new object (or nothing, an error).
 using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;

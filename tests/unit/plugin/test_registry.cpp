@@ -2,8 +2,8 @@
 #include "framework/api/registry.h"
 
 #include "common/input_error.h"
-#include "framework/api/scenario_port.h"
-#include "framework/api/track_coupling_port.h"
+#include "framework/api/scenario.h"
+#include "framework/api/track_coupling.h"
 
 #include <gtest/gtest.h>
 
