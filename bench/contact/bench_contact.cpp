@@ -5,6 +5,7 @@
 //  2. Generation time of a 10 km two-rail irregularity sample at 0.1 m (FRA class 6 above
 //     1 m, Sato A = 4.15e-8 from 0.2 to 1 m), and the cost of one sample evaluation.
 // Prints the figures, then one JSON line.
+#include "common/entry_point.h"
 #include "contact/creepage.h"
 #include "contact/hertz_contact.h"
 #include "contact/hertz_ellipse.h"
@@ -25,7 +26,7 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }
 } // namespace
 
-int main() {
+static int benchmark() {
     constexpr int kWheelsets = 32; // 64 wheels (8 cars × 4 wheelsets)
     const HertzContact hertz{zhaiContactConstant(0.42, TreadType::Worn)};
     const ElasticMaterial steel{2.06e11, 0.3};
@@ -116,3 +117,5 @@ int main() {
                 contactPerSecond, stepsPerSecond, cachedPerSecond, generation, nsPerEval);
     return 0;
 }
+
+int main() { return trackbed::runEntryPoint("bench_contact", benchmark); }

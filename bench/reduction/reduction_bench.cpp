@@ -5,6 +5,8 @@
 // evaluation with 64 wheel loads, and (if S > 0) full-order versus reduced Newmark over S
 // seconds of a four-axle load at 100 km/h: wall-time ratio and peak probe errors.
 // Ends with one JSON line.
+#include "common/entry_point.h"
+#include "common/writable_folder.h"
 #include "track/assembly.h"
 #include "track/model_reduction.h"
 #include "track/newmark.h"
@@ -33,7 +35,7 @@ double peakRssGiB() {
 }
 } // namespace
 
-int main(int argc, char** argv) {
+static int benchmark(int argc, char** argv) {
     using namespace trackbed::track;
     // Line-buffered even into a file: a long run shows how far it got.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -70,6 +72,8 @@ int main(int argc, char** argv) {
             return 2;
         } else trackFile = a;
     }
+    // The cache folder is created (or refused) before minutes of reduction, not after.
+    trackbed::prepareWritableFolder("--cache-dir", cacheDir);
     // 1. Full-order model with probes under the track centreline and the left rail.
     auto t0 = Clock::now();
     const TrackDescription track = readTrackDescription(trackFile);
@@ -196,4 +200,8 @@ int main(int argc, char** argv) {
                 derivativeSeconds * 1e6, newmarkSeconds, ratio, stressErr, accErr,
                 omegaMax / (2 * M_PI), rk3Step, stats.krylovVectors, stats.staticVectors);
     return loaded ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+    return trackbed::runEntryPoint("bench_reduction", [argc, argv] { return benchmark(argc, argv); });
 }

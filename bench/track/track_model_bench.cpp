@@ -4,6 +4,7 @@
 // (default: tracks/heavy-haul.toml of the source tree). Prints the mesh size, the time to
 // mesh, to assemble, optionally to factorise K and solve one 30 t axle at mid-length, the
 // peak resident memory, and one JSON line at the end with the same figures.
+#include "common/entry_point.h"
 #include "track/assembly.h"
 #include "track/embankment_mesher.h"
 #include "track/static_response.h"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
         if (std::strcmp(argv[i], "--static") == 0) runStatic = true;
         else path = argv[i];
     }
-    try {
+    return trackbed::runEntryPoint("bench_track_model", [&] {
         // 1. Read the description.
         const TrackDescription track = readTrackDescription(path);
         // 2. Mesh.
@@ -92,9 +93,6 @@ int main(int argc, char** argv) {
         std::printf("peak memory      %.0f MiB\n", peak);
         j["peak_memory_MiB"] = peak;
         std::printf("%s\n", j.dump().c_str());
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench_track_model: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

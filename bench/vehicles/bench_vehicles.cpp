@@ -10,6 +10,7 @@
 //
 // One "RHS evaluation" is one realization of the Acceleration stage (Integrator::
 // getNumRealizations()).
+#include "common/entry_point.h"
 #include "vehicles/train_model.h"
 
 #include <chrono>
@@ -65,7 +66,7 @@ Result run(const tv::VehicleDescription& vehicle, int cars, bool fixedStep, doub
 
 } // namespace
 
-int main(int argc, char** argv) {
+static int benchmark(int argc, char** argv) {
     const std::string file = argc > 1 ? argv[1] : std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-30t.urdf";
     const tv::VehicleDescription vehicle = tv::loadVehicle(file);
     std::printf("train on the wheel stand-in, %s, 80 km/h, one core\n", vehicle.name.c_str());
@@ -93,4 +94,8 @@ int main(int argc, char** argv) {
     }
     std::printf("%s}\n", json.c_str());
     return 0;
+}
+
+int main(int argc, char** argv) {
+    return trackbed::runEntryPoint("bench_vehicles", [argc, argv] { return benchmark(argc, argv); });
 }

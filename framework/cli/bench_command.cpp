@@ -5,6 +5,7 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "framework/api/track_coupling.h"
 #include "framework/cli/bench_support.h"
 #include "framework/plugin/plugin_host.h"
@@ -38,6 +39,8 @@ struct CoupledOptions {
 };
 
 void runCoupled(const CoupledOptions& o) {
+    prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
+    const fs::path out = bench::scratchFolder("trackbed-bench-coupled");
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     std::vector<std::pair<std::string, std::string>> overrides{
@@ -51,7 +54,6 @@ void runCoupled(const CoupledOptions& o) {
                                      "trackbed bench coupled");
     spec.id = "bench_coupled";
     RunSettings settings;
-    const fs::path out = fs::temp_directory_path() / "trackbed-bench-coupled";
     fs::remove_all(out);
     settings.outDir = out.string();
     settings.cacheDir = o.cache;

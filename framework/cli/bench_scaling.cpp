@@ -8,6 +8,7 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/case_runner.h"
@@ -76,11 +77,12 @@ std::pair<std::string, double> scaledTrack(const std::string& file, double facto
 }
 
 void runScaling(const ScalingOptions& o) {
+    prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
+    const fs::path dir = scratchFolder("trackbed-bench-scaling");
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     Registry& registry = host.registry();
     const std::string baseTrack = findData(trackSearchPath(), ".toml", o.track);
-    const fs::path dir = fs::temp_directory_path() / "trackbed-bench-scaling";
     fs::remove_all(dir);
     fs::create_directories(dir);
 

@@ -5,6 +5,7 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/sweep_runner.h"
@@ -37,6 +38,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 void runStudy(const StudyOptions& o) {
+    prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
+    const fs::path out = o.out.empty() ? fs::path(scratchFolder("trackbed-bench-study")) : fs::path(o.out);
+    prepareWritableFolder("--out", out.string(), FolderCreation::Later);
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     Registry& registry = host.registry();
@@ -66,7 +70,6 @@ void runStudy(const StudyOptions& o) {
     const double prepareSeconds = secondsSince(t0);
 
     // 2. The sweep, in a fresh folder.
-    const fs::path out = o.out.empty() ? fs::temp_directory_path() / "trackbed-bench-study" : fs::path(o.out);
     fs::remove_all(out);
     SweepOptions options;
     options.scenarioName = "heavy-haul-study";

@@ -1,12 +1,14 @@
 #include "framework/cli/bench_support.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "framework/api/scenario.h"
 #include "framework/api/registry.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -29,6 +31,13 @@ std::string findData(const std::vector<SearchDir>& path, const std::string& suff
         if (f.name == name && !f.shadowed) return f.path;
     throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
                      "an existing file or a " + suffix + " name on the search path");
+}
+
+std::string scratchFolder(const std::string& name) {
+    const char* variable = std::getenv("TMPDIR");
+    const std::string base = variable != nullptr && *variable != '\0' ? variable : "/tmp";
+    prepareWritableFolder("TMPDIR", base, FolderCreation::Later, "environment");
+    return (fs::path(base) / name).string();
 }
 
 CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,

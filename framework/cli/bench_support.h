@@ -34,6 +34,10 @@ double peakRssGiB();
 std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
                      const std::string& name);
 
+/// The folder `name` in the temporary folder (TMPDIR, else /tmp), whose writability is
+/// checked first (InputError naming TMPDIR otherwise); the folder itself is not created.
+std::string scratchFolder(const std::string& name);
+
 double median(std::vector<double> values);
 
 /// Least-squares slope of log(y) against log(x): the exponent p of y ≈ c·x^p.

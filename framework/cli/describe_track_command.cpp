@@ -6,6 +6,7 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/process_model_store.h"
@@ -61,6 +62,7 @@ void runDescribe(const DescribeTrackOptions& o) {
     const std::string& file = o.file;
     const bool json = o.json;
     using namespace trackbed::track;
+    if (o.reduce) prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
     const TrackDescription track = readTrackDescription(file);
     const TrackMesh mesh = buildTrackMesh(track);
     const DofMap dofs = numberDofs(mesh);

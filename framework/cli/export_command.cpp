@@ -6,6 +6,7 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "track/assembly.h"
 #include "track/eigen_solver.h"
 #include "track/embankment_mesher.h"
@@ -32,6 +33,7 @@ struct ExportOptions {
 
 void runExport(const ExportOptions& o) {
     using namespace trackbed::track;
+    prepareFolderForFile("--out", o.out, FolderCreation::Later);
     const TrackDescription track = readTrackDescription(o.file);
     std::vector<WheelLoad> loads = parseWheelLoads(o.wheelLoads);
     for (const WheelLoad& l : loads) {
@@ -41,6 +43,8 @@ void runExport(const ExportOptions& o) {
         }
     }
     const TrackMesh mesh = buildTrackMesh(track);
+    // Every input is read: now the output's folder may appear.
+    prepareFolderForFile("--out", o.out, FolderCreation::Now);
     if (o.format == "inp") {
         if (loads.empty()) {
             // One 30 t axle at mid-length: 30 000 kg × 9.81 m/s² / 2 per wheel.

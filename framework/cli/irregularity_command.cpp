@@ -5,6 +5,7 @@
 #include "framework/cli/commands.h"
 
 #include "common/input_error.h"
+#include "common/writable_folder.h"
 #include "contact/irregularity.h"
 #include "contact/welch_psd.h"
 
@@ -94,6 +95,7 @@ void runIrregularity(const IrregularityOptions& o) {
         throw InputError({"command line", 0, "--length"}, formatValue(spec.length),
                          "at least 256 points (length/dx >= 255) for --psd");
 
+    prepareFolderForFile("--out", o.out, FolderCreation::Now);
     const IrregularitySample sample(spec);
     AtomicCsv csv(o.out);
     std::fprintf(csv.get(), "x_m,left_vertical_m,left_lateral_m,right_vertical_m,right_lateral_m\n");

@@ -5,6 +5,7 @@
 
 #include "common/input_error.h"
 #include "common/toml_input.h"
+#include "common/writable_folder.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/sweep_runner.h"
 
@@ -54,6 +55,11 @@ void applyParameterFile(ParameterSet& params, const std::string& path) {
 }
 
 void run(const RunOptions& o) {
+    // The folders first: a model build of minutes must not end in a folder it cannot write.
+    // Checked only; the sweep creates them once every input has been read.
+    const std::string cacheDir = o.cacheDir.empty() ? o.outDir + "/cache" : o.cacheDir;
+    prepareWritableFolder("--out", o.outDir, FolderCreation::Later);
+    prepareWritableFolder("--cache", cacheDir, FolderCreation::Later);
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     std::unique_ptr<Scenario> scenario = host.registry().makeScenario(o.scenario);
@@ -72,7 +78,7 @@ void run(const RunOptions& o) {
     options.jobs = o.jobs;
     options.quiet = o.quiet;
     options.run.outDir = o.outDir;
-    options.run.cacheDir = o.cacheDir.empty() ? o.outDir + "/cache" : o.cacheDir;
+    options.run.cacheDir = cacheDir;
     const int failed = runSweep(*scenario, params, options, host.registry());
     if (failed > 0) {
         throw std::runtime_error(std::to_string(failed) + " case(s) failed; see " + o.outDir +

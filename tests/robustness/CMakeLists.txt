@@ -20,3 +20,19 @@ foreach(t test_robustness_run_faults test_robustness_interrupted_sweep test_robu
   target_compile_definitions(${t} PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")
   add_dependencies(${t} ${ROBUSTNESS_RUN_DEPS})
 endforeach()
+
+# Unwritable output and cache folders, refused by every program at once (unit: each refusal
+# takes milliseconds; a program that did not refuse is stopped by `timeout`).
+trackbed_add_gtest(test_robustness_writable_folders LABEL unit SOURCES test_writable_folders.cpp
+  LIBRARIES trackbed_common TIMEOUT 600)
+target_compile_definitions(test_robustness_writable_folders PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")
+add_dependencies(test_robustness_writable_folders ${ROBUSTNESS_RUN_DEPS})
+if(TRACKBED_BUILD_BENCH)
+  # The benchmark programs are defined later (bench/ comes after tests/); generator
+  # expressions and dependencies resolve at generation time.
+  target_compile_definitions(test_robustness_writable_folders PRIVATE
+    TRACKBED_BENCH_REDUCTION="$<TARGET_FILE:bench_reduction>"
+    TRACKBED_BENCH_TRACK_MODEL="$<TARGET_FILE:bench_track_model>"
+    TRACKBED_BENCH_VEHICLES="$<TARGET_FILE:bench_vehicles>")
+  add_dependencies(test_robustness_writable_folders bench_reduction bench_track_model bench_vehicles)
+endif()
