@@ -38,6 +38,29 @@ include(TrackbedDependencies)
 include(TrackbedPlugin)
 include(GNUInstallDirs)
 
+# One set of warnings for every target of the tree (libraries, plugins, programs, tests,
+# benchmarks): each links trackbed_warnings PRIVATE (trackbed_add_library, trackbed_add_plugin,
+# trackbed_add_gtest do it). Third-party headers come in as system headers and are not
+# warned about. scripts/test.sh, and so CI, builds with TRACKBED_WERROR=ON.
+option(TRACKBED_WERROR "Treat compiler warnings as errors" OFF)
+add_library(trackbed_warnings INTERFACE)
+target_compile_options(trackbed_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${TRACKBED_WERROR}>:-Werror>)
+
+# trackbed_add_library(NAME SOURCES…): one of trackbed's shared libraries (common, contact,
+# track, vehicles, framework), linked once into the program and by each plugin that uses it.
+# Users include "<folder>/<file>.h" from the source root (installed: include/trackbed).
+# Installed side by side in <libdir>, the libraries find each other through RUNPATH $ORIGIN;
+# in the build tree CMake's build RPATH names the build folders.
+function(trackbed_add_library NAME)
+  add_library(${NAME} SHARED ${ARGN})
+  target_include_directories(${NAME} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/trackbed>)
+  target_link_libraries(${NAME} PRIVATE trackbed_warnings)
+  set_target_properties(${NAME} PROPERTIES INSTALL_RPATH "$ORIGIN")
+endfunction()
+
 # Where the built tree keeps plugins, so the host finds them without installing.
 set(TRACKBED_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 set(TRACKBED_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,6 +1,17 @@
 # Finds every third-party dependency (all Debian packages; see scripts/setup.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody 3.7 REQUIRED CONFIG)
+# Every third-party include directory reaches trackbed's targets through an imported target,
+# so as a system header directory (-isystem): Eigen's, Simbody's, Spectra's and CHOLMOD's
+# headers are not warned about. One kind of warning escapes that: GCC reports -Warray-bounds
+# where Simbody's inline code (SimTKcommon/internal/Vec.h:784, a Mat33's diagonal written as
+# a Vec<3,double,4>) is inlined into ours, naming the header but judged at the inlining
+# site. Code that uses Simbody's targets is compiled without -Warray-bounds for that reason,
+# so that a first build shows trackbed's own warnings only.
+foreach(simtk_target SimTKcommon SimTKmath SimTKsimbody)
+  set_property(TARGET ${simtk_target} APPEND PROPERTY
+    INTERFACE_COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+endforeach()
 find_package(urdfdom REQUIRED CONFIG)
 find_package(Spectra REQUIRED CONFIG)
 find_package(Threads REQUIRED)

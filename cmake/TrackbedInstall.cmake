@@ -6,8 +6,9 @@
 #
 # Layout under the prefix:
 #   bin/trackbed
-#   <libdir>/libtrackbed_framework.so, libtrackbed_{common,contact,track,vehicles}.a
+#   <libdir>/libtrackbed_{framework,common,contact,track,vehicles}.so (RUNPATH $ORIGIN)
 #   <libdir>/trackbed/plugins/libtrackbed_*.so           (in-tree plugins, trackbed_add_plugin)
+#   <libdir>/trackbed/plugins/heavy-haul-study/reference/ (that plugin's tables)
 #   <libdir>/cmake/trackbed/                              (this package)
 #   include/trackbed/<folder>/*.h                         (#include "<folder>/<file>.h")
 #   include/trackbed/framework/api/api_version.h          (generated: TrackbedApiVersion.cmake)

@@ -43,6 +43,10 @@ function(trackbed_add_plugin NAME)
                         "call find_package(trackbed) first")
   endif()
   target_link_libraries(${NAME} PRIVATE ${framework} ${ARG_LIBRARIES})
+  if(TARGET trackbed_warnings)
+    # In tree: the tree's warnings (top-level CMakeLists.txt), -Werror included when asked.
+    target_link_libraries(${NAME} PRIVATE trackbed_warnings)
+  endif()
   target_compile_definitions(${NAME} PRIVATE
     TRACKBED_SIMBODY_VERSION="${Simbody_VERSION_MAJOR}.${Simbody_VERSION_MINOR}")
   set_target_properties(${NAME} PROPERTIES

@@ -3,19 +3,25 @@
 file(GLOB FRAMEWORK_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
-add_library(trackbed_framework SHARED ${FRAMEWORK_SOURCES})
-target_include_directories(trackbed_framework PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/trackbed>)
-target_link_libraries(trackbed_framework PUBLIC trackbed_common trackbed_vehicles trackbed_track
-  trackbed_contact nlohmann_json::nlohmann_json Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+trackbed_add_library(trackbed_framework ${FRAMEWORK_SOURCES})
+# PUBLIC: what a plugin's build needs from the plugin API (InputError, the build tag's Eigen
+# version, JSON). The domain libraries and Simbody are the framework's own business: a
+# plugin that uses one links it itself, so a scenario plugin links neither Simbody nor CHOLMOD.
+target_link_libraries(trackbed_framework
+  PUBLIC trackbed_common Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE trackbed_vehicles trackbed_track trackbed_contact SimTKsimbody SimTKmath SimTKcommon
+          ${CMAKE_DL_LIBS})
+# The plugin API names Simbody's types (framework/api/track_coupling.h includes
+# <SimTKsimbody.h>), so Simbody's headers are part of the interface; its libraries are linked
+# by the plugins that call Simbody, not by every plugin.
+target_include_directories(trackbed_framework SYSTEM PUBLIC
+  $<TARGET_PROPERTY:SimTKcommon,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(trackbed_framework PUBLIC
   TRACKBED_VERSION="${PROJECT_VERSION}"
   PRIVATE
   TRACKBED_BUILD_PLUGIN_DIR="${TRACKBED_BUILD_PLUGIN_DIR}"
   TRACKBED_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/trackbed/plugins"
   TRACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(trackbed_framework PRIVATE -Wall -Wextra)
 
 # The plugin API version: generated from framework/api/*.h whenever one of them changes.
 include(TrackbedApiVersion)
@@ -29,8 +35,8 @@ target_include_directories(trackbed_framework PUBLIC
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(trackbed ${CLI_SOURCES})
 target_include_directories(trackbed SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(trackbed PRIVATE trackbed_framework)
-target_compile_options(trackbed PRIVATE -Wall -Wextra)
+target_link_libraries(trackbed PRIVATE trackbed_framework trackbed_vehicles trackbed_track
+  trackbed_contact trackbed_warnings)
 set_target_properties(trackbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # Consumers (plugins built in or out of tree) must see Simbody's headers as trackbed does:

@@ -25,7 +25,7 @@ function(trackbed_add_fuzzer NAME)
   # records it as a crash instead of printing and going on.
   target_compile_options(${NAME} PRIVATE -fsanitize=fuzzer -fno-sanitize-recover=all -g)
   target_link_options(${NAME} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES})
+  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES} trackbed_warnings)
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/fuzz")
   # Smoke run: every corpus input once (seconds). A crash or sanitizer report fails it.
   if(TRACKBED_BUILD_TESTS AND EXISTS ${FUZZ_CORPUS_DIR}/${NAME})

@@ -12,7 +12,8 @@ function(trackbed_add_gtest NAME)
     set(ARG_TIMEOUT 600)
   endif()
   add_executable(${NAME} ${ARG_SOURCES})
-  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${NAME} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main
+    trackbed_warnings)
   target_compile_definitions(${NAME} PRIVATE
     TRACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TRACKBED_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,3 +1,3 @@
 add_executable(bench_reduction reduction_bench.cpp)
-target_link_libraries(bench_reduction PRIVATE trackbed_track)
+target_link_libraries(bench_reduction PRIVATE trackbed_track trackbed_warnings)
 target_compile_definitions(bench_reduction PRIVATE TRACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

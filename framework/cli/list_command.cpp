@@ -124,8 +124,8 @@ void printEntries(const char* title, const PluginHost& host, RegistryKind kind) 
 void printListing(const PluginHost& host, const std::vector<SearchDir>& vehiclePath,
                   const std::vector<FoundFile>& vehicles, const std::vector<SearchDir>& trackPath,
                   const std::vector<FoundFile>& tracks) {
-    std::printf("trackbed %s, plugin API %d, build tag %s\n\n", TRACKBED_VERSION,
-                PluginHost::hostApiVersion(), PluginHost::hostBuildTag().c_str());
+    std::printf("trackbed %s, plugin API %s, build tag %s\n\n", TRACKBED_VERSION,
+                PluginHost::hostApiVersion().c_str(), PluginHost::hostBuildTag().c_str());
     printPath("Plugin", host.searchedPath());
     std::printf("Plugins:\n");
     if (host.plugins().empty()) {

@@ -4,7 +4,7 @@
 set(ROBUSTNESS_RUN_DEPS trackbed track_subgrade heavy_haul_study)
 
 trackbed_add_gtest(test_robustness_input_checks LABEL unit SOURCES test_input_checks.cpp
-  LIBRARIES trackbed_framework TIMEOUT 300)
+  LIBRARIES trackbed_framework trackbed_track trackbed_contact trackbed_vehicles TIMEOUT 300)
 foreach(t test_robustness_input_checks)
   target_compile_definitions(${t} PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")
   add_dependencies(${t} ${ROBUSTNESS_RUN_DEPS})

@@ -1,5 +1,5 @@
 trackbed_add_gtest(test_framework_parameters LABEL unit SOURCES test_parameters.cpp test_case_output.cpp test_finished_case_inputs.cpp test_step_fitting_output.cpp test_fixed_step_rk3.cpp test_fixed_step_verlet.cpp test_fixed_step_common.cpp test_integrator_stability.cpp test_process_model_store.cpp test_case_summary_json.cpp
-  LIBRARIES trackbed_framework)
+  LIBRARIES trackbed_framework SimTKsimbody SimTKmath SimTKcommon)
 
 # The results format (docs/results-format.md, docs/schema/) checked on real output. The
 # fixture results_sample runs two tiny sweeps of heavy-haul-study on the small test track

@@ -1,5 +1,5 @@
 add_library(trackbed_reduction_test_models STATIC small_track_model.cpp)
-target_link_libraries(trackbed_reduction_test_models PUBLIC trackbed_track)
+target_link_libraries(trackbed_reduction_test_models PUBLIC trackbed_track PRIVATE trackbed_warnings)
 
 trackbed_add_gtest(test_reduction_sparse_cholesky LABEL unit SOURCES test_sparse_cholesky.cpp
   LIBRARIES trackbed_track)

@@ -106,8 +106,8 @@ TEST(HexahedronElement, PatchTestReproducesConstantStrainExactly) {
             x.row(a) = nodes[h[a]].transpose();
             ue.segment<3>(3 * a) = u.segment<3>(3 * h[a]);
         }
-        for (const Eigen::Vector3d xi : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.7, -0.3, 0.9),
-                                         Eigen::Vector3d(-1, 1, -1)}) {
+        for (const Eigen::Vector3d& xi : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.7, -0.3, 0.9),
+                                          Eigen::Vector3d(-1, 1, -1)}) {
             const Eigen::Matrix<double, 6, 1> s = d * hexStrainDisplacement(x, xi) * ue;
             // Stresses ~3e5 Pa; 1e-6 Pa is round-off level for these magnitudes.
             EXPECT_LT((s - sigma).cwiseAbs().maxCoeff(), 1e-6) << xi.transpose();

@@ -2,7 +2,8 @@
 # the 30 t study on the default track (labels validation and study: long).
 function(trackbed_add_coupled_validation NAME SOURCE LABELS TIMEOUT)
   add_executable(${NAME} ${SOURCE} run_helpers.cpp half_space_train.cpp)
-  target_link_libraries(${NAME} PRIVATE trackbed_track_subgrade_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(${NAME} PRIVATE trackbed_track_subgrade_core GTest::gtest GTest::gtest_main
+    trackbed_warnings)
   target_compile_definitions(${NAME} PRIVATE
     TRACKBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TRACKBED_BIN="$<TARGET_FILE:trackbed>"

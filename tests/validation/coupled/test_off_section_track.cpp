@@ -106,7 +106,9 @@ TEST(OffSectionTrack, WheelLoadsMatchTheSection) {
         EXPECT_LE(std::abs(equivalent.std[b] / section.std[b] - 1.0), kBound)
             << kBands[b].lowHz << "-" << kBands[b].highHz << " Hz: " << equivalent.std[b] << " kN against "
             << section.std[b] << " kN";
-    if (section.lost == 0) EXPECT_EQ(equivalent.lost, 0) << "first at x = " << equivalent.firstLossX << " m";
+    if (section.lost == 0) {
+        EXPECT_EQ(equivalent.lost, 0) << "first at x = " << equivalent.firstLossX << " m";
+    }
 
     // 3. One run, off the section against on it.
     const WheelLoadBandStatistics offSection = wheelLoadBandStatistics(fe, kBands, off);
@@ -119,5 +121,7 @@ TEST(OffSectionTrack, WheelLoadsMatchTheSection) {
                     kBands[b].lowHz, kBands[b].highHz, offSection.std[b] / section.std[b],
                     equivalentOff.std[b] / equivalent.std[b]);
     EXPECT_LE(std::abs(offSection.std[2] / section.std[2] - 1.0), kBound);
-    if (section.lost == 0) EXPECT_EQ(offSection.lost, 0) << "first at x = " << offSection.firstLossX << " m";
+    if (section.lost == 0) {
+        EXPECT_EQ(offSection.lost, 0) << "first at x = " << offSection.firstLossX << " m";
+    }
 }
