@@ -3,6 +3,8 @@
 #include "framework/api/output_files.h"
 #include "framework/api/result_columns.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +124,14 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     return rows;
 }
 
+// The study's tables lie beside this plugin, in STUDY_REFERENCE_SUBDIR of its folder, in the
+// build tree and in an installed tree alike (CMakeLists.txt of this folder puts them there).
+fs::path referenceDir() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&referenceDir), &info) == 0 || info.dli_fname == nullptr) return {};
+    return fs::path(info.dli_fname).parent_path() / STUDY_REFERENCE_SUBDIR;
+}
+
 bool haveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 void plot(const std::string& outDir, const std::string& name, const std::string& script) {
@@ -224,8 +234,11 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
     md << k.markdown("Dynamic stress coefficient (dynamic / " + num(reference) + " km/h stress, centreline)") << '\n';
 
     // Comparison with the study at 30 t.
-    const fs::path refDir = STUDY_REFERENCE_DIR;
-    if (c.loads.count(30.0)) {
+    const fs::path refDir = referenceDir();
+    if (c.loads.count(30.0) && !fs::is_directory(refDir)) {
+        md << "## 30 t: trackbed beside the study\n\nThe study's tables were not found in `"
+           << refDir.string() << "`.\n\n";
+    } else if (c.loads.count(30.0)) {
         md << "## 30 t: trackbed beside the study\n\n"
            << "Ratio = trackbed / study. The study's values: `reference/` (its Tables 3 and 7).\n\n";
         auto depthRows = readCsv((refDir / "depth_profile_30t_100kmh.csv").string());

@@ -71,6 +71,8 @@ add_test(NAME test_plugin_out_of_tree
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
     -DCCACHE_PROGRAM=${CCACHE_PROGRAM}
+    -DINSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DSTUDY_REPORT_TEST=$<TARGET_FILE:test_heavy_haul_study_report>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_test.cmake)
 set_tests_properties(test_plugin_out_of_tree PROPERTIES LABELS unit TIMEOUT 600)
 

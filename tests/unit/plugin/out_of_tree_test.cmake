@@ -2,12 +2,14 @@
 #   1. install this build tree into a fresh prefix (cmake --install: copies, no rebuild);
 #   2. configure and build examples/out-of-tree-plugin with find_package(trackbed) from there;
 #   3. run the installed `trackbed list --json` with TRACKBED_PLUGIN_PATH naming the plugin's
-#      build directory, and check the plugin loaded and registered its scenario.
+#      build directory, and check the plugin loaded and registered its scenario;
+#   4. check that the installed heavy-haul-study plugin reads the study's tables installed
+#      beside it (STUDY_REPORT_TEST, with the installed table replaced by made-up values).
 # Run by CTest (see CMakeLists.txt); arguments: TRACKBED_BINARY_DIR, EXAMPLE_SOURCE_DIR,
-# WORK_DIR, BUILD_TYPE, CCACHE_PROGRAM (may be empty).
+# WORK_DIR, BUILD_TYPE, CCACHE_PROGRAM (may be empty), INSTALL_LIBDIR, STUDY_REPORT_TEST.
 cmake_minimum_required(VERSION 3.22)
 
-foreach(required TRACKBED_BINARY_DIR EXAMPLE_SOURCE_DIR WORK_DIR)
+foreach(required TRACKBED_BINARY_DIR EXAMPLE_SOURCE_DIR WORK_DIR INSTALL_LIBDIR STUDY_REPORT_TEST)
   if(NOT ${required})
     message(FATAL_ERROR "out_of_tree_test.cmake: ${required} not given")
   endif()
@@ -108,3 +110,21 @@ foreach(i RANGE ${last})
   endif()
 endforeach()
 message(STATUS "out-of-tree plugin ${plugin} built against ${prefix} and loaded")
+
+# 4. The installed study plugin and its tables. The installed table is replaced by made-up
+# values: a plugin reading the source tree's table instead would report the study's.
+set(study_tables "${prefix}/${INSTALL_LIBDIR}/trackbed/plugins/heavy-haul-study/reference")
+foreach(table depth_profile_30t_100kmh.csv speed_sweep_30t.csv)
+  if(NOT EXISTS "${study_tables}/${table}")
+    message(FATAL_ERROR "the install gave no ${study_tables}/${table}")
+  endif()
+endforeach()
+file(WRITE "${study_tables}/depth_profile_30t_100kmh.csv"
+  "# made up by out_of_tree_test.cmake\n"
+  "depth_m,max_vertical_stress_kPa,max_vertical_acceleration_m_s2\n0.00,123.4,5.678\n")
+run_step("the installed heavy-haul-study report"
+  "${CMAKE_COMMAND}" -E env
+  "TRACKBED_TEST_STUDY_PLUGIN_DIR=${prefix}/${INSTALL_LIBDIR}/trackbed/plugins"
+  "TRACKBED_TEST_STUDY_REFERENCE=${study_tables}/depth_profile_30t_100kmh.csv"
+  "${STUDY_REPORT_TEST}")
+message(STATUS "the installed heavy-haul-study plugin reads ${study_tables}")
