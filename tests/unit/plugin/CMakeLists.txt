@@ -59,7 +59,8 @@ trackbed_add_plugin(test_faulty SOURCES faulty_plugin.cpp
 
 trackbed_add_gtest(test_plugin_host LABEL unit
   SOURCES test_plugin_host.cpp test_registry.cpp test_plugin_boundary.cpp
-  LIBRARIES trackbed_framework)
+  # SimTKsimbody: the boundary test builds a SimTK::State itself.
+  LIBRARIES trackbed_framework SimTKsimbody)
 target_compile_definitions(test_plugin_host PRIVATE TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
   BOUNDARY_PLUGIN_DIR="${BOUNDARY_PLUGIN_DIR}"
   CHANGED_API_VERSION_HEADER="${changed_api_dir}/api_version.h")
