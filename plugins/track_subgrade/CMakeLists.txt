@@ -10,7 +10,6 @@ add_library(trackbed_track_subgrade_core STATIC
   section_receptance.cpp
   track_subgrade_coupling.cpp
   track_subgrade_force.cpp
-  wheel_load_solver.cpp
   wheelset_creep.cpp)
 # LAPACK: dgehrd (Hessenberg reduction) for the section's point receptance.
 find_package(LAPACK REQUIRED)

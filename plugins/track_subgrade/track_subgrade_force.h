@@ -13,9 +13,9 @@
 // z up); SI units. Follows Simbody's CableSpring pattern: Z allocated in realizeTopology.
 #pragma once
 
+#include "contact/wheel_load_solver.h"
 #include "framework/api/state_layout.h"
 #include "plugins/track_subgrade/coupled_track.h"
-#include "plugins/track_subgrade/wheel_load_solver.h"
 #include "plugins/track_subgrade/wheelset_creep.h"
 
 #include <Simbody.h>
@@ -111,7 +111,7 @@ private:
     int eqPerWheel_ = 0;                 ///< K
     EquivalentTrackDynamics eqDynamics_; ///< the K oscillators' equations (the same for every wheel)
     mutable SimTK::ZIndex zStart_;
-    mutable WheelLoadSolver solver_;
+    mutable contact::WheelLoadSolver solver_;
     mutable Eigen::VectorXd warmLoads_;
     mutable ContactEvaluation scratch_;
     mutable double calcForceSeconds_ = 0.0;

@@ -1,10 +1,10 @@
-#include "plugins/track_subgrade/wheel_load_solver.h"
+#include "contact/wheel_load_solver.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using trackbed::track_subgrade::WheelLoadSolver;
+using trackbed::contact::WheelLoadSolver;
 
 namespace {
 // Zhai's worn-tread contact constant for R = 0.42 m (docs/reference/contact-tables.md §1.3).

@@ -1,11 +1,11 @@
-#include "plugins/track_subgrade/wheel_load_solver.h"
+#include "contact/wheel_load_solver.h"
 
 #include "common/input_error.h"
 
 #include <cmath>
 #include <string>
 
-namespace trackbed::track_subgrade {
+namespace trackbed::contact {
 
 namespace {
 // Hertz law and its derivative dP/dδ = (3/2) δ^{1/2} / G^{3/2}.
@@ -57,4 +57,4 @@ int WheelLoadSolver::solve(const Eigen::VectorXd& a, const Eigen::MatrixXd& C,
                          std::to_string(norm) + " N)");
 }
 
-} // namespace trackbed::track_subgrade
+} // namespace trackbed::contact

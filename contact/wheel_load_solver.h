@@ -13,7 +13,7 @@
 
 #include <Eigen/Dense>
 
-namespace trackbed::track_subgrade {
+namespace trackbed::contact {
 
 class WheelLoadSolver {
 public:
@@ -28,4 +28,4 @@ private:
     Eigen::VectorXd residual_, step_, compression_, trial_;
 };
 
-} // namespace trackbed::track_subgrade
+} // namespace trackbed::contact
