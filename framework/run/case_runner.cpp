@@ -77,18 +77,19 @@ std::vector<ProbeResult> emptyResults(const PreparedTrack& track) {
     return out;
 }
 
+/// A NaN sample (a quantity the coupling does not model at that probe) makes the maximum NaN.
 void updateMaxima(std::vector<ProbeResult>& m, const std::vector<double>& sigma,
                   const std::vector<double>& az, const std::vector<double>& uz, double t) {
     for (size_t p = 0; p < m.size(); ++p) {
-        if (sigma[p] > m[p].maxSigmaZZ) {
+        if (sigma[p] > m[p].maxSigmaZZ || std::isnan(sigma[p])) {
             m[p].maxSigmaZZ = sigma[p];
             m[p].timeOfMaxSigmaZZ = t;
         }
-        if (!az.empty() && std::abs(az[p]) > m[p].maxAz) {
+        if (!az.empty() && (std::abs(az[p]) > m[p].maxAz || std::isnan(az[p]))) {
             m[p].maxAz = std::abs(az[p]);
             m[p].timeOfMaxAz = t;
         }
-        m[p].maxSettlement = std::max(m[p].maxSettlement, -uz[p]);
+        if (-uz[p] > m[p].maxSettlement || std::isnan(uz[p])) m[p].maxSettlement = -uz[p];
     }
 }
 
@@ -104,8 +105,8 @@ void lowPassMaxima(const Eigen::MatrixXd& azHistory, double outputRateHz,
         if (outputRateHz < 4 * cutoff) continue;
         const Eigen::MatrixXd filtered = lowPassZeroPhase(azHistory, 1.0 / outputRateHz, cutoff);
         for (size_t p = 0; p < m.size(); ++p)
-            m[p].maxAzLowPass.emplace_back(cutoff,
-                                           filtered.col(static_cast<Eigen::Index>(p)).cwiseAbs().maxCoeff());
+            m[p].maxAzLowPass.emplace_back(
+                cutoff, filtered.col(static_cast<Eigen::Index>(p)).cwiseAbs().maxCoeff<Eigen::PropagateNaN>());
     }
     for (size_t p = 0; p < m.size(); ++p) {
         if (!(m[p].resolvedBandHz > 0)) continue;

@@ -64,6 +64,10 @@ struct Reader {
         if (!v.is_number()) throw std::runtime_error(source + ": \"" + key + "\" is not a number");
         return v.get<double>();
     }
+    /// A probe maximum: null (written for NaN) where the coupling does not model the quantity.
+    double maximum(const nlohmann::json& j, const char* key) const {
+        return at(j, key).is_null() ? std::numeric_limits<double>::quiet_NaN() : number(j, key);
+    }
     std::string text(const nlohmann::json& j, const char* key) const {
         const auto& v = at(j, key);
         if (!v.is_string()) throw std::runtime_error(source + ": \"" + key + "\" is not a string");
@@ -151,13 +155,13 @@ CaseSummary caseSummaryFromJson(const std::string& text, const std::string& sour
         pr.probe.lateral = r.number(p, "lateral_m");
         pr.probe.x = r.number(p, "x_m");
         pr.probe.label = r.text(p, "label");
-        pr.maxSigmaZZ = r.number(p, "max_sigma_zz_kPa") * 1e3;
+        pr.maxSigmaZZ = r.maximum(p, "max_sigma_zz_kPa") * 1e3;
         pr.timeOfMaxSigmaZZ = r.number(p, "time_of_max_sigma_s");
-        pr.maxAz = r.number(p, "max_az_m_s2");
+        pr.maxAz = r.maximum(p, "max_az_m_s2");
         pr.timeOfMaxAz = r.number(p, "time_of_max_az_s");
-        pr.maxSettlement = r.number(p, "max_settlement_mm") / 1e3;
+        pr.maxSettlement = r.maximum(p, "max_settlement_mm") / 1e3;
         pr.resolvedBandHz = p.value("resolved_band_Hz", 0.0);
-        if (p.contains("max_az_resolved_m_s2")) pr.maxAzResolved = r.number(p, "max_az_resolved_m_s2");
+        if (p.contains("max_az_resolved_m_s2")) pr.maxAzResolved = r.maximum(p, "max_az_resolved_m_s2");
         const std::string prefix = "max_az_", suffix = "Hz_m_s2";
         for (auto it = p.begin(); it != p.end(); ++it) {
             const std::string& k = it.key();
@@ -165,7 +169,9 @@ CaseSummary caseSummaryFromJson(const std::string& text, const std::string& sour
                 k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0) {
                 const double cutoff =
                     std::stod(k.substr(prefix.size(), k.size() - prefix.size() - suffix.size()));
-                pr.maxAzLowPass.emplace_back(cutoff, it.value().get<double>());
+                pr.maxAzLowPass.emplace_back(cutoff, it.value().is_null()
+                                                         ? std::numeric_limits<double>::quiet_NaN()
+                                                         : it.value().get<double>());
             }
         }
         // JSON objects are read back in key order; the run loop writes the highest cut-off first.

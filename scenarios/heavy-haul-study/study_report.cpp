@@ -49,8 +49,8 @@ Collected collect(const std::vector<CaseResult>& results) {
             Cell& cell = c.cells[Key{load, speed, lat, p.probe.depth}];
             cell.sigmaKPa += p.maxSigmaZZ / 1e3;
             cell.azMs2 += p.maxAz;
-            const double below100 = p.maxAzBelow(100.0); // NaN for quasi-static runs
-            cell.azLowPassMs2 += std::isnan(below100) ? 0.0 : below100;
+            // NaN for quasi-static runs and couplings that do not model az: shown blank, not 0.
+            cell.azLowPassMs2 += p.maxAzBelow(100.0);
             ++cell.count;
         }
     }
