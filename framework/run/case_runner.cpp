@@ -77,15 +77,20 @@ std::vector<ProbeResult> emptyResults(const PreparedTrack& track) {
     return out;
 }
 
-/// A NaN sample (a quantity the coupling does not model at that probe) makes the maximum NaN.
+/// A NaN sample (a quantity the coupling does not model at that probe) makes the maximum NaN
+/// for good (NaN compares false) and leaves its time at 0.
 void updateMaxima(std::vector<ProbeResult>& m, const std::vector<double>& sigma,
                   const std::vector<double>& az, const std::vector<double>& uz, double t) {
     for (size_t p = 0; p < m.size(); ++p) {
-        if (sigma[p] > m[p].maxSigmaZZ || std::isnan(sigma[p])) {
+        if (std::isnan(sigma[p])) {
+            m[p].maxSigmaZZ = sigma[p];
+        } else if (sigma[p] > m[p].maxSigmaZZ) {
             m[p].maxSigmaZZ = sigma[p];
             m[p].timeOfMaxSigmaZZ = t;
         }
-        if (!az.empty() && (std::abs(az[p]) > m[p].maxAz || std::isnan(az[p]))) {
+        if (!az.empty() && std::isnan(az[p])) {
+            m[p].maxAz = az[p];
+        } else if (!az.empty() && std::abs(az[p]) > m[p].maxAz) {
             m[p].maxAz = std::abs(az[p]);
             m[p].timeOfMaxAz = t;
         }

@@ -228,7 +228,7 @@ def main(argv):
     expect_rejected(v, with_value(dynamic, [], "speed_kmh", "100"), "speed_kmh as text")
     expect_rejected(v, with_value(dynamic, [], "cars", 1.5), "1.5 cars")
     expect_rejected(v, with_value(dynamic, [], "track_damping", "partial"), "track_damping partial")
-    expect_rejected(v, with_value(dynamic, ["probes", 0], "max_sigma_zz_kPa", None), "a null stress")
+    expect_rejected(v, with_value(dynamic, ["probes", 0], "max_sigma_zz_kPa", "12.5"), "a stress as text")
     expect_rejected(v, with_value(dynamic, ["probes", 0], "max_az_m_s2", -1.0), "a negative |az|")
     expect_rejected(v, with_value(dynamic, ["irregularity"], "enabled", "yes"), "enabled as text")
     expect_rejected(v, with_value(dynamic, ["inputs"], "integrator", "euler"), "integrator euler")
