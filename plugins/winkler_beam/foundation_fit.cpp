@@ -1,8 +1,10 @@
 #include "plugins/winkler_beam/foundation_fit.h"
 
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "framework/api/output_files.h"
 #include "track/assembly.h"
+#include "track/model_definition.h"
 #include "track/static_response.h"
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -22,9 +23,10 @@ namespace {
 /// First line of a cache file; the number changes whenever the way K is computed does.
 const char* const kCacheHeader = "trackbed winkler_beam rail-seat stiffness, format 1";
 
-/// What defines K: the track's values and the load case.
+/// What defines K: the model code's version, the full-order model's definition (no probes)
+/// and the load case (track/model_definition.h).
 std::string stiffnessDefinition(const track::TrackDescription& track) {
-    return track::definitionText(track) +
+    return "model_code = " + track::modelCodeVersion() + "\n" + track::fullModelDefinition(track, {}) +
            "load case = equal static loads on both rails at the rail seat nearest mid-length\n";
 }
 
@@ -105,12 +107,9 @@ double calcRailSeatStiffness(const track::TrackDescription& track) {
 }
 
 std::string railSeatStiffnessCachePath(const track::TrackDescription& track, const std::string& cacheDir) {
-    // std::hash only names the file: the file holds the definition in full and is used only on
-    // an exact match, so another standard library's hash can cause a recomputation, never a
-    // wrong value.
-    char name[64];
-    std::snprintf(name, sizeof name, "winkler-rail-seat-%016zx.txt",
-                  std::hash<std::string>{}(stiffnessDefinition(track)));
+    // The hash only names the file: the file holds the definition in full and is used only on
+    // an exact match.
+    const std::string name = "winkler-rail-seat-" + hex16(fnv1a64(stiffnessDefinition(track))) + ".txt";
     return (std::filesystem::path(cacheDir) / name).string();
 }
 

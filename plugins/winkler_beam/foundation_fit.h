@@ -38,8 +38,9 @@ struct RailSeatStiffness {
 RailSeatStiffness loadOrCalcRailSeatStiffness(const track::TrackDescription& track,
                                               const std::string& cacheDir, ModelStore* store);
 
-/// The cache file of `track` in `cacheDir` (its name is a hash of the track's definition;
-/// its content names the definition in full, and only an exact match is used).
+/// The cache file of `track` in `cacheDir`: its name is the FNV-1a hash of what defines K
+/// (the model code's version, the full-order model's definition, the load case); its content
+/// holds that text in full, and only an exact match is used.
 std::string railSeatStiffnessCachePath(const track::TrackDescription& track, const std::string& cacheDir);
 
 /// The smeared fastener (rail pad) per metre of rail: stiffness (N/m²) and damping (N·s/m²).
