@@ -7,8 +7,12 @@ add_library(trackbed_winkler_beam_core STATIC
   winkler_beam_coupling.cpp
   winkler_beam_force.cpp
   winkler_foundation.cpp)
-target_link_libraries(trackbed_winkler_beam_core PUBLIC trackbed_framework)
-target_compile_options(trackbed_winkler_beam_core PRIVATE -Wall -Wextra)
+target_link_libraries(trackbed_winkler_beam_core
+  PUBLIC trackbed_framework trackbed_track trackbed_contact SimTKsimbody
+  PRIVATE trackbed_warnings)
+set_target_properties(trackbed_winkler_beam_core PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
 
 trackbed_add_plugin(winkler_beam SOURCES winkler_beam_plugin.cpp
   LIBRARIES trackbed_winkler_beam_core)
