@@ -27,7 +27,8 @@ set(TRACKBED_MODEL_CODE_SOURCES
   track/model_definition.cpp track/model_definition.h
   # Not part of the model itself, but the resolved band it reports with every probe: a change
   # must not let finished cases (keyed by the model hash) keep old bands.
-  track/mesh_resolution.cpp track/mesh_resolution.h)
+  track/mesh_resolution.cpp track/mesh_resolution.h
+  track/resolved_band.cpp track/resolved_band.h)
 # Files of this folder that do not define a reduced model: their values enter the key (the
 # description's definitionText), or they only use a built model (interpolation, statics,
 # eigenpairs, export, time stepping, load specs). A new file must be put in one list or the

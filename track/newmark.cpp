@@ -30,12 +30,37 @@ int stepCount(const NewmarkSettings& s) {
     return static_cast<int>(std::ceil(s.duration / s.timeStep - 1e-9));
 }
 
+// The fluctuation of wheel (axle, rail) at time t (MovingAxleLoads::forceFluctuations).
+double fluctuation(const MovingAxleLoads& loads, int axle, int rail, double t) {
+    const Eigen::MatrixXd& f = loads.forceFluctuations;
+    if (f.size() == 0) return 0.0;
+    const double s = t / loads.fluctuationTimeStep;
+    const Eigen::Index k = static_cast<Eigen::Index>(std::floor(s));
+    if (k < 0 || k >= f.rows()) return 0.0;
+    const Eigen::Index column = 2 * axle + rail;
+    if (k + 1 == f.rows()) return f(k, column);
+    const double w = s - static_cast<double>(k);
+    return (1.0 - w) * f(k, column) + w * f(k + 1, column);
+}
+
+void checkFluctuations(const MovingAxleLoads& loads) {
+    const Eigen::MatrixXd& f = loads.forceFluctuations;
+    if (f.size() == 0) return;
+    if (f.cols() != 2 * static_cast<Eigen::Index>(loads.axleOffsets.size()))
+        throw NumericalError("Newmark: force fluctuations have " + std::to_string(f.cols()) +
+                             " columns; expected 2 per axle (" +
+                             std::to_string(2 * loads.axleOffsets.size()) + ")");
+    if (!(loads.fluctuationTimeStep > 0.0))
+        throw NumericalError("Newmark: fluctuation time step " +
+                             formatValue(loads.fluctuationTimeStep) + " s must be positive");
+}
+
 // Calls visit(rail, x, downwardForce) for every wheel on the modelled rail at time t.
 template <class Visit>
 void forEachWheel(const MovingAxleLoads& loads, const std::array<double, 2>& start,
                   const std::array<double, 2>& end, double t, Visit&& visit) {
-    for (double offset : loads.axleOffsets) {
-        const double x = loads.leadPositionAtStart + loads.speed * t + offset;
+    for (size_t i = 0; i < loads.axleOffsets.size(); ++i) {
+        const double x = loads.leadPositionAtStart + loads.speed * t + loads.axleOffsets[i];
         for (int r = 0; r < 2; ++r) {
             if (x < start[r] || x > end[r]) continue;
             double weight = 1.0;
@@ -43,7 +68,7 @@ void forEachWheel(const MovingAxleLoads& loads, const std::array<double, 2>& sta
                 const double s = std::min(1.0, std::min(x - start[r], end[r] - x) / loads.rampLength);
                 weight = s * s * (3.0 - 2.0 * s); // smoothstep: C¹ at both ends of the ramp
             }
-            visit(r, x, weight * loads.wheelLoad);
+            visit(r, x, weight * (loads.wheelLoad + fluctuation(loads, static_cast<int>(i), r, t)));
         }
     }
 }
@@ -63,6 +88,7 @@ ProbeHistories runFullOrderNewmark(const FullModel& full, const MovingAxleLoads&
                                    const NewmarkSettings& settings) {
     const auto tSetup = Clock::now();
     const int steps = stepCount(settings);
+    checkFluctuations(loads);
     const double dt = settings.timeStep;
     const Eigen::Index n = full.dofCount;
     const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
@@ -141,6 +167,7 @@ ProbeHistories runReducedNewmark(const ReducedModel& red, const MovingAxleLoads&
                                  const NewmarkSettings& settings) {
     const auto tSetup = Clock::now();
     const int steps = stepCount(settings);
+    checkFluctuations(loads);
     const double dt = settings.timeStep;
     const int m = red.size();
     const int nd = red.dynamicCount;

@@ -32,6 +32,13 @@ struct MovingAxleLoads {
     /// (plugins/track_subgrade). 0: the full load from the first node to the last (a wheel
     /// entering or leaving is then a step load at the cut face).
     double rampLength = 0.0;
+    /// Optional dynamic part of the wheel forces (N, downward positive), added to wheelLoad
+    /// before the ramp weight: column 2·i + r is axle i on rail r (0 left, 1 right), row k is
+    /// time k·fluctuationTimeStep, linearly interpolated, 0 after the last row. Empty: none.
+    /// A broadband record here drives both runs with the same wheel forces, as the coupled
+    /// run's contact does (the reduction's verification under broadband load).
+    Eigen::MatrixXd forceFluctuations;
+    double fluctuationTimeStep = 0.0; ///< s
 };
 
 struct NewmarkSettings {

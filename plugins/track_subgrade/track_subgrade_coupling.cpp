@@ -4,8 +4,7 @@
 #include "contact/hertz_contact.h"
 #include "plugins/track_subgrade/irregularity_source.h"
 #include "plugins/track_subgrade/reduced_model_source.h"
-#include "track/embankment_mesher.h"
-#include "track/mesh_resolution.h"
+#include "track/resolved_band.h"
 #include "track/track_description.h"
 
 #include <algorithm>
@@ -27,28 +26,6 @@ constexpr double kMaxLossOfContact = 0.05;
 constexpr double kCreepMinSpeed = 20.0 / 3.6;
 /// Lateral wheelset displacement at which the flange would have climbed the rail (m).
 constexpr double kDerailmentLateral = 0.03;
-/// Linear elements per shear wavelength for a resolved wave (track/mesh_resolution.h).
-constexpr double kElementsPerWavelength = 8.0;
-/// Upper limit (Hz) of the band in which the reduced model is verified against full order
-/// at every probe depth (docs/reduction.md, "Verified band"): under broadband wheel forces the
-/// surface response is too low above 50 Hz; below it the mesh decides.
-constexpr double kReductionVerifiedBandHz = 50.0;
-
-/// Per probe: the mesh's resolved frequency on the vertical through it, capped by the
-/// reduction's verified band.
-std::vector<double> resolvedBands(const std::string& trackFile, const std::vector<ProbeSpec>& probes) {
-    const track::TrackDescription desc = track::readTrackDescription(trackFile);
-    const track::TrackMesh mesh = track::buildTrackMesh(desc);
-    const auto materials = track::layerMaterials(desc);
-    std::vector<double> out;
-    for (const auto& p : probes) {
-        // Depth is measured down from the top of the bedding surface, the mesh's z = 0.
-        const double meshBand = track::meshResolvedFrequency(mesh, materials, p.x, p.lateral, -p.depth,
-                                                         kElementsPerWavelength);
-        out.push_back(std::min(meshBand, kReductionVerifiedBandHz));
-    }
-    return out;
-}
 } // namespace
 
 PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
@@ -69,7 +46,11 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     out.modelHash = reduced->hash;
     // The bands depend on the track description and the probes, both in the model's hash; the
     // mesh they are read from is built once per process, not once per case.
-    auto computeBands = [&] { return resolvedBands(setup.trackFile, out.probes); };
+    const track::ResolvedBandRule bandRule;
+    auto computeBands = [&] {
+        return track::resolvedBands(track::readTrackDescription(setup.trackFile), reduced->probes,
+                                    bandRule);
+    };
     out.resolvedBandHz =
         setup.models == nullptr
             ? computeBands()
@@ -77,11 +58,7 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
                   "track_subgrade/resolved_bands/" + reduced->hash, [&]() -> std::shared_ptr<const void> {
                       return std::make_shared<const std::vector<double>>(computeBands());
                   }));
-    out.resolvedBandBasis =
-        "mesh: " + formatValue(kElementsPerWavelength) +
-        " linear elements per shear wavelength in every element above the probe "
-        "(Kuhlemeyer & Lysmer 1973); reduction: verified up to " +
-        formatValue(kReductionVerifiedBandHz) + " Hz (docs/reduction.md)";
+    out.resolvedBandBasis = bandRule.describe();
     return out;
 }
 

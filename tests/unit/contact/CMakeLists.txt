@@ -4,6 +4,8 @@ trackbed_add_gtest(test_contact_kalker_creep LABEL unit SOURCES test_kalker_cree
   LIBRARIES trackbed_contact)
 trackbed_add_gtest(test_contact_irregularity LABEL unit SOURCES test_irregularity.cpp test_sato_continuity.cpp
   LIBRARIES trackbed_contact)
+trackbed_add_gtest(test_contact_band_pass LABEL unit SOURCES test_band_pass.cpp
+  LIBRARIES trackbed_contact)
 trackbed_add_gtest(test_contact_discrete_defects LABEL unit SOURCES test_discrete_defects.cpp
   LIBRARIES trackbed_contact)
 

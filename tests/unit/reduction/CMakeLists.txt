@@ -17,6 +17,15 @@ trackbed_add_gtest(test_reduction_moving_load LABEL unit
 # does not pick up a reduction/ folder.
 trackbed_add_gtest(test_reduction_fe_track_validation LABEL validation
   SOURCES test_reduced_vs_full_fe_track.cpp LIBRARIES trackbed_track TIMEOUT 3600)
+# The reduced model against full order under broadband wheel forces, band by band.
+add_library(trackbed_reduction_broadband STATIC broadband_comparison.cpp)
+target_link_libraries(trackbed_reduction_broadband PUBLIC trackbed_track trackbed_contact
+  PRIVATE trackbed_warnings)
+trackbed_add_gtest(test_reduction_broadband LABEL unit SOURCES test_reduced_vs_full_broadband.cpp
+  LIBRARIES trackbed_reduction_broadband trackbed_reduction_test_models)
+trackbed_add_gtest(test_reduction_broadband_default_track LABEL validation
+  SOURCES test_reduced_vs_full_broadband_default.cpp LIBRARIES trackbed_reduction_broadband
+  TIMEOUT 7200)
 trackbed_add_gtest(test_reduction_cache LABEL unit SOURCES test_reduced_model_cache.cpp
   LIBRARIES trackbed_reduction_test_models)
 # The model-code version in the cache key changes when an element or recovery constant does.

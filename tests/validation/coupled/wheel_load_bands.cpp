@@ -2,7 +2,7 @@
 
 #include "run_helpers.h"
 
-#include "contact/fft.h"
+#include "contact/band_pass.h"
 #include "vehicles/consist.h"
 #include "vehicles/vehicle_description.h"
 
@@ -30,28 +30,6 @@ std::vector<double> wheelsetOffsets(const std::string& vehicleFile, int cars) {
     return out;
 }
 
-std::vector<double> bandPass(const std::vector<double>& y, double rate, double lowHz, double highHz) {
-    const size_t n = y.size();
-    const size_t len = contact::nextPowerOfTwo(2 * n);
-    std::vector<std::complex<double>> data(len, y[0]);
-    // The mirror ends on y[0], where it also starts: padding with y[0] up to the power of two
-    // keeps the periodic record continuous.
-    for (size_t i = 0; i < n; ++i) {
-        data[i] = y[i];
-        data[2 * n - 1 - i] = y[i];
-    }
-    contact::fftInPlace(data, -1);
-    const double df = rate / static_cast<double>(len);
-    for (size_t k = 0; k < len; ++k) {
-        const double f = static_cast<double>(k <= len / 2 ? k : len - k) * df;
-        if (f < lowHz || f > highHz) data[k] = 0.0;
-    }
-    contact::fftInPlace(data, +1);
-    std::vector<double> out(n);
-    for (size_t i = 0; i < n; ++i) out[i] = data[i].real() / static_cast<double>(len);
-    return out;
-}
-
 WheelLoadBandStatistics wheelLoadBandStatistics(const std::string& caseDir,
                                                 const std::vector<WheelLoadBand>& bands,
                                                 const std::function<bool(double x)>& select) {
@@ -71,7 +49,7 @@ WheelLoadBandStatistics wheelLoadBandStatistics(const std::string& caseDir,
         for (const char* side : {"_left_kN", "_right_kN"}) {
             const std::vector<double>& p = loads.at("ws" + std::to_string(w + 1) + side);
             std::vector<std::vector<double>> filtered;
-            for (const auto& b : bands) filtered.push_back(bandPass(p, rate, b.lowHz, b.highHz));
+            for (const auto& b : bands) filtered.push_back(contact::bandPass(p, rate, b.lowHz, b.highHz));
             for (size_t i = 0; i < t.size(); ++i) {
                 const double x = x0 + v * t[i] + offsets[w];
                 if (!select(x)) continue;

@@ -41,10 +41,6 @@ SectionRange sectionRange(const std::string& caseDir);
 /// the vehicle file.
 std::vector<double> wheelsetOffsets(const std::string& vehicleFile, int cars);
 
-/// Band-pass by FFT (zero phase; the record is mirrored so that no jump at its ends leaks into
-/// the bands): keeps the Fourier components in [lowHz, highHz].
-std::vector<double> bandPass(const std::vector<double>& y, double sampleRate, double lowHz, double highHz);
-
 /// Statistics of the samples whose wheel position x satisfies `select`; the whole record of
 /// every wheel is band-passed first.
 WheelLoadBandStatistics wheelLoadBandStatistics(const std::string& caseDir,
