@@ -33,6 +33,8 @@ if(TRACKBED_BUILD_BENCH)
   target_compile_definitions(test_robustness_writable_folders PRIVATE
     TRACKBED_BENCH_REDUCTION="$<TARGET_FILE:bench_reduction>"
     TRACKBED_BENCH_TRACK_MODEL="$<TARGET_FILE:bench_track_model>"
-    TRACKBED_BENCH_VEHICLES="$<TARGET_FILE:bench_vehicles>")
-  add_dependencies(test_robustness_writable_folders bench_reduction bench_track_model bench_vehicles)
+    TRACKBED_BENCH_VEHICLES="$<TARGET_FILE:bench_vehicles>"
+    TRACKBED_BENCH_COUPLED="$<TARGET_FILE:trackbed-bench>")
+  add_dependencies(test_robustness_writable_folders bench_reduction bench_track_model bench_vehicles
+    trackbed-bench)
 endif()

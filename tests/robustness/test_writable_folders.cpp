@@ -173,6 +173,21 @@ TEST(WritableFolderPrograms, TrackbedRefusesEveryUnwritableOutputAndCacheFolder)
          "--out", under + "/i.csv", "cannot be created"},
         {"describe_reduce", cli + " describe track " + quoted(kSmallTrack) + " --reduce --cache " + quoted(under),
          "--cache", under, "cannot be created"},
+    };
+    expectRefused(refusals, dir, file);
+}
+
+#ifdef TRACKBED_BENCH_COUPLED
+// `trackbed bench …` runs the coupled-run benchmark program (bench/coupled/), which is built
+// only with the benchmarks.
+TEST(WritableFolderPrograms, TrackbedBenchRefusesEveryUnwritableOutputAndCacheFolder) {
+    const std::string dir = scratchDir("folder_programs_bench");
+    const std::string file = dir + "/plain-file";
+    writeText(file, "not a folder\n");
+    const std::string cli = quoted(TRACKBED_CLI);
+    const std::string under = file + "/sub";
+    const std::string okOut = dir + "/never-created";
+    const std::vector<Refusal> refusals = {
         {"bench_coupled", cli + " bench coupled --cars 1 --smooth --track " + quoted(kSmallTrack) + " --cache " +
                               quoted(under), "--cache", under, "cannot be created"},
         {"bench_coupled_tmpdir", "env TMPDIR=" + quoted(under) + " " + cli + " bench coupled --cars 1 --smooth" +
@@ -188,6 +203,7 @@ TEST(WritableFolderPrograms, TrackbedRefusesEveryUnwritableOutputAndCacheFolder)
     };
     expectRefused(refusals, dir, file);
 }
+#endif
 
 #ifdef TRACKBED_BENCH_REDUCTION
 // The benchmark that once built for minutes and then died of an uncaught exception.

@@ -32,3 +32,16 @@ trackbed_add_gtest(test_results_reader LABEL unit SOURCES test_results_reader.cp
 target_compile_definitions(test_results_reader PRIVATE TRACKBED_RESULTS_SAMPLE="${RESULTS_SAMPLE_DIR}")
 set_tests_properties(test_results_reader PROPERTIES FIXTURES_REQUIRED results_sample)
 add_dependencies(test_results_reader trackbed track_subgrade heavy_haul_study)
+
+# `trackbed bench …` hands its arguments to the benchmark program beside it, and says so in
+# one line when that program is missing.
+if(TRACKBED_BUILD_BENCH)
+  set(_bench_built ON)
+else()
+  set(_bench_built OFF)
+endif()
+add_test(NAME test_framework_bench_forwarding
+  COMMAND ${CMAKE_COMMAND} -DTRACKBED=$<TARGET_FILE:trackbed> -DBENCH_BUILT=${_bench_built}
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/bench-forwarding
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_forwarding_check.cmake)
+set_tests_properties(test_framework_bench_forwarding PROPERTIES LABELS unit TIMEOUT 120)

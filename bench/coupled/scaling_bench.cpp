@@ -1,14 +1,15 @@
 // trackbed bench scaling: cost of the coupled run against train length (2, 4, 8 cars on the
 // default track) and model length (0.5×, 1×, 2× the track's [model] length, 8 cars):
-// heavy-haul-study's 30 t case at 100 km/h (its probes, irregularity and seed 1). Each variant is one whole case; the reduced
-// models are built or loaded first and timed apart. A whole case's simulated time grows with
+// heavy-haul-study's 30 t case at 100 km/h (its probes, irregularity and seed 1). Each
+// variant is one whole case; the reduced models are built or loaded first and timed apart. A whole case's simulated time grows with
 // the train and the model (the train must pass the section), so two figures are fitted:
 // the exponent of the case's wall time and that of wall time per simulated second (the
 // cost rate of the integration itself).
-#include "framework/cli/bench_support.h"
+#include "bench/coupled/bench_support.h"
 
 #include "common/input_error.h"
 #include "common/writable_folder.h"
+#include "framework/api/data_files.h"
 #include "framework/api/track_coupling.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/case_runner.h"
@@ -28,7 +29,7 @@
 
 namespace fs = std::filesystem;
 
-namespace trackbed::cli::bench {
+namespace trackbed::bench {
 
 namespace {
 
@@ -82,7 +83,7 @@ void runScaling(const ScalingOptions& o) {
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     Registry& registry = host.registry();
-    const std::string baseTrack = findData(trackSearchPath(), ".toml", o.track);
+    const std::string baseTrack = requireDataFile(DataKind::Track, o.track, "command line", "--track");
     fs::remove_all(dir);
     fs::create_directories(dir);
 
@@ -181,4 +182,4 @@ void addScalingBench(CLI::App& bench) {
     scaling->callback([o] { runScaling(*o); });
 }
 
-} // namespace trackbed::cli::bench
+} // namespace trackbed::bench

@@ -1,10 +1,9 @@
-// Shared pieces of the `trackbed bench` subcommands (bench/README.md): finding data files,
-// peak memory, medians and fitted exponents. Each benchmark ends its output with one line
-// holding a JSON object of its figures.
+// Shared pieces of the coupled-run benchmarks (`trackbed bench coupled|study|scaling`,
+// bench/README.md): the study's own case, peak memory, scratch folders, medians and fitted
+// exponents. Each benchmark ends its output with one line holding a JSON object of its figures.
 #pragma once
 
 #include "framework/api/case_spec.h"
-#include "framework/plugin/search_paths.h"
 
 #include <string>
 #include <vector>
@@ -17,7 +16,10 @@ namespace trackbed {
 class Registry;
 }
 
-namespace trackbed::cli::bench {
+namespace trackbed::bench {
+
+/// The scenario the coupled-run benchmarks measure: they run what the study runs.
+inline constexpr const char* kStudyScenario = "heavy-haul-study";
 
 /// heavy-haul-study's own dynamic case (its probes, irregularity, output rate and step) for
 /// one axle load and speed, with the given overrides as `--set` values (e.g. {"cars", "4"}):
@@ -29,11 +31,6 @@ CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
 /// Peak resident set of this process (GiB), from getrusage (ru_maxrss, KiB on Linux).
 double peakRssGiB();
 
-/// `name` if it is an existing file, else the unshadowed file `name` + `suffix` on `path`.
-/// Throws InputError naming the benchmark option otherwise.
-std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
-                     const std::string& name);
-
 /// The folder `name` in the temporary folder (TMPDIR, else /tmp), whose writability is
 /// checked first (InputError naming TMPDIR otherwise); the folder itself is not created.
 std::string scratchFolder(const std::string& name);
@@ -43,7 +40,8 @@ double median(std::vector<double> values);
 /// Least-squares slope of log(y) against log(x): the exponent p of y ≈ c·x^p.
 double fittedExponent(const std::vector<double>& x, const std::vector<double>& y);
 
-void addStudyBench(CLI::App& bench);   // bench_study.cpp
-void addScalingBench(CLI::App& bench); // bench_scaling.cpp
+void addCoupledBench(CLI::App& bench); // coupled_bench.cpp
+void addStudyBench(CLI::App& bench);   // study_bench.cpp
+void addScalingBench(CLI::App& bench); // scaling_bench.cpp
 
-} // namespace trackbed::cli::bench
+} // namespace trackbed::bench

@@ -1,6 +1,5 @@
-#include "framework/cli/bench_support.h"
+#include "bench/coupled/bench_support.h"
 
-#include "common/input_error.h"
 #include "common/writable_folder.h"
 #include "framework/api/scenario.h"
 #include "framework/api/registry.h"
@@ -16,21 +15,12 @@
 
 namespace fs = std::filesystem;
 
-namespace trackbed::cli::bench {
+namespace trackbed::bench {
 
 double peakRssGiB() {
     struct rusage u {};
     getrusage(RUSAGE_SELF, &u);
     return u.ru_maxrss / (1024.0 * 1024.0);
-}
-
-std::string findData(const std::vector<SearchDir>& path, const std::string& suffix,
-                     const std::string& name) {
-    if (fs::exists(name)) return name;
-    for (const auto& f : findFiles(path, suffix))
-        if (f.name == name && !f.shadowed) return f.path;
-    throw InputError(InputLocation{"command line", 0, "bench"}, "\"" + name + "\"",
-                     "an existing file or a " + suffix + " name on the search path");
 }
 
 std::string scratchFolder(const std::string& name) {
@@ -43,7 +33,7 @@ std::string scratchFolder(const std::string& name) {
 CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
                    const std::vector<std::pair<std::string, std::string>>& overrides,
                    const std::string& where) {
-    std::unique_ptr<Scenario> study = registry.makeScenario("heavy-haul-study");
+    std::unique_ptr<Scenario> study = registry.makeScenario(kStudyScenario);
     ParameterSet params(study->parameters());
     params.set("axle_loads", formatValue(axleLoadT), where);
     // The study adds its static reference (reference_speed, 5 km/h) itself; listing it keeps
@@ -52,7 +42,7 @@ CaseSpec studyCase(Registry& registry, double axleLoadT, double speedKmh,
     for (const auto& kv : overrides) params.set(kv.first, kv.second, where);
     for (const CaseSpec& c : study->cases(params))
         if (!c.quasiStatic && c.speedKmh == speedKmh) return c;
-    throw std::runtime_error("heavy-haul-study returned no dynamic case at " + formatValue(speedKmh) +
+    throw std::runtime_error(std::string(kStudyScenario) + " returned no dynamic case at " + formatValue(speedKmh) +
                              " km/h");
 }
 
@@ -81,4 +71,4 @@ double fittedExponent(const std::vector<double>& x, const std::vector<double>& y
     return sxy / sxx;
 }
 
-} // namespace trackbed::cli::bench
+} // namespace trackbed::bench

@@ -2,7 +2,7 @@
 // --jobs 2 into a fresh folder. The reduced track model is built or loaded first and timed
 // on its own; then the sweep is timed. Prints the wall time, every case's time and the peak
 // memory of the process (the cases run as threads of it), then one JSON line.
-#include "framework/cli/bench_support.h"
+#include "bench/coupled/bench_support.h"
 
 #include "common/input_error.h"
 #include "common/writable_folder.h"
@@ -22,7 +22,7 @@
 
 namespace fs = std::filesystem;
 
-namespace trackbed::cli::bench {
+namespace trackbed::bench {
 
 namespace {
 
@@ -44,7 +44,7 @@ void runStudy(const StudyOptions& o) {
     PluginHost& host = PluginHost::instance();
     host.loadAll();
     Registry& registry = host.registry();
-    std::unique_ptr<Scenario> scenario = registry.makeScenario("heavy-haul-study");
+    std::unique_ptr<Scenario> scenario = registry.makeScenario(kStudyScenario);
     ParameterSet params(scenario->parameters());
     for (const auto& kv : o.sets) {
         const auto eq = kv.find('=');
@@ -72,7 +72,7 @@ void runStudy(const StudyOptions& o) {
     // 2. The sweep, in a fresh folder.
     fs::remove_all(out);
     SweepOptions options;
-    options.scenarioName = "heavy-haul-study";
+    options.scenarioName = kStudyScenario;
     options.jobs = o.jobs;
     options.quiet = true;
     options.run.outDir = out.string();
@@ -130,4 +130,4 @@ void addStudyBench(CLI::App& bench) {
     study->callback([o] { runStudy(*o); });
 }
 
-} // namespace trackbed::cli::bench
+} // namespace trackbed::bench
