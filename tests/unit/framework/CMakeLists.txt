@@ -33,6 +33,13 @@ target_compile_definitions(test_results_reader PRIVATE TRACKBED_RESULTS_SAMPLE="
 set_tests_properties(test_results_reader PROPERTIES FIXTURES_REQUIRED results_sample)
 add_dependencies(test_results_reader trackbed track_subgrade heavy_haul_study)
 
+# framework/ names no plugin or scenario (its files are read; the names are the folders of
+# plugins/ and scenarios/).
+add_test(NAME test_framework_no_plugin_names
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/no_plugin_names_check.cmake)
+set_tests_properties(test_framework_no_plugin_names PROPERTIES LABELS unit TIMEOUT 60)
+
 # `trackbed bench …` hands its arguments to the benchmark program beside it, and says so in
 # one line when that program is missing.
 if(TRACKBED_BUILD_BENCH)
