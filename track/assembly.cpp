@@ -249,6 +249,7 @@ FullModel assembleFullModel(const TrackMesh& mesh, const TrackDescription& d,
     model.extraDamping.setFromTriplets(extra.begin(), extra.end());
     model.rayleighAlpha = d.damping.alpha;
     model.rayleighBeta = d.damping.beta;
+    model.constantDampingRatio = d.damping.constantRatio;
 
     for (int r = 0; r < 2; ++r) {
         RailDofs& rd = model.rails[r];

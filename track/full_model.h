@@ -51,6 +51,9 @@ struct FullModel {
     SparseMatrix extraDamping;
     double rayleighAlpha = 0.0; ///< 1/s
     double rayleighBeta = 0.0;  ///< s
+    /// > 0: constant-ratio damping ζ on every reduced coordinate instead of α M + β K
+    /// (track_description.h RayleighDamping); full-order time stepping refuses it.
+    double constantDampingRatio = 0.0;
 
     std::array<RailDofs, 2> rails; ///< [0] left rail (+y), [1] right rail (−y)
 

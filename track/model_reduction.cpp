@@ -413,10 +413,13 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         red.probeDisplacementZRows.resize(0, m);
     }
 
-    // Damping of the dynamic coordinates: Rayleigh part is diagonal in the Ritz basis.
+    // Damping of the dynamic coordinates: Rayleigh part is diagonal in the Ritz basis, and so
+    // is the constant-ratio form, 2 ζ ω_i on each coordinate.
     red.damping = Eigen::MatrixXd::Zero(nd, nd);
     for (int i = 0; i < nd; ++i)
-        red.damping(i, i) = full.rayleighAlpha + full.rayleighBeta * lambda[i];
+        red.damping(i, i) = full.constantDampingRatio > 0.0
+                                ? 2.0 * full.constantDampingRatio * std::sqrt(lambda[i])
+                                : full.rayleighAlpha + full.rayleighBeta * lambda[i];
     red.dampingIsDiagonal = true;
     if (nd > 0 && full.extraDamping.nonZeros() > 0) {
         const std::vector<int> support = columnSupport(full.extraDamping);

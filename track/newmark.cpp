@@ -114,6 +114,10 @@ ProbeHistories runFullOrderNewmark(const FullModel& full, const MovingAxleLoads&
         });
     };
 
+    if (full.constantDampingRatio > 0.0)
+        throw NumericalError("full-order Newmark: constant-ratio damping (damping form "
+                             "\"constant_ratio\") exists in the reduced coordinates only; give the "
+                             "full-order model Rayleigh damping");
     SparseMatrix C = full.rayleighAlpha * full.mass + full.rayleighBeta * full.stiffness;
     if (full.extraDamping.nonZeros() > 0) C += full.extraDamping;
     const double c0 = 1.0 / (newmarkBeta * dt * dt);

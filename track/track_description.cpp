@@ -171,35 +171,50 @@ static TrackDescription readFromTable(TomlTable root) {
 
     {
         TomlTable t = root.table("damping");
-        const bool byCoefficients = t.has("rayleigh_alpha") || t.has("rayleigh_beta");
-        const bool byFrequencies =
-            t.has("frequency_low") || t.has("frequency_high") || t.has("damping_ratio");
-        if (byCoefficients == byFrequencies) {
-            t.fail(byCoefficients ? "rayleigh_alpha" : "damping_ratio",
-                   byCoefficients ? "(both forms)" : "(missing)",
-                   "either rayleigh_alpha and rayleigh_beta, or frequency_low, frequency_high "
-                   "and damping_ratio");
-        }
-        if (byCoefficients) {
-            d.damping.alpha = t.number("rayleigh_alpha", Range::nonNegative());
-            d.damping.beta = t.number("rayleigh_beta", Range::nonNegative());
+        const std::string form = t.has("form") ? t.string("form") : std::string("rayleigh");
+        if (form != "rayleigh" && form != "constant_ratio")
+            t.fail("form", form, "\"rayleigh\" or \"constant_ratio\"");
+        if (form == "constant_ratio") {
+            for (const char* key : {"rayleigh_alpha", "rayleigh_beta", "frequency_low", "frequency_high"})
+                if (t.has(key))
+                    t.fail(key, "(given)", "only damping_ratio with form = \"constant_ratio\"");
+            d.damping.constantRatio = t.number("damping_ratio", Range::halfOpen(0.0, 1.0));
+            d.damping.ratio = d.damping.constantRatio;
+            if (!(d.damping.constantRatio > 0.0))
+                t.fail("damping_ratio", formatValue(d.damping.constantRatio),
+                       "a ratio > 0 with form = \"constant_ratio\"");
+            t.finish();
         } else {
-            const double f1 = t.number("frequency_low", Range::positive());
-            const double f2 = t.number("frequency_high", Range::positive());
-            const double zeta = t.number("damping_ratio", Range::halfOpen(0.0, 1.0));
-            if (f2 <= f1) {
-                t.fail("frequency_high", formatValue(f2),
-                       "a frequency > frequency_low = " + formatValue(f1));
+            const bool byCoefficients = t.has("rayleigh_alpha") || t.has("rayleigh_beta");
+            const bool byFrequencies =
+                t.has("frequency_low") || t.has("frequency_high") || t.has("damping_ratio");
+            if (byCoefficients == byFrequencies) {
+                t.fail(byCoefficients ? "rayleigh_alpha" : "damping_ratio",
+                       byCoefficients ? "(both forms)" : "(missing)",
+                       "either rayleigh_alpha and rayleigh_beta, or frequency_low, frequency_high "
+                       "and damping_ratio");
             }
-            // Chopra, Dynamics of Structures, eq. 11.4.9: ζ at ω1 and ω2 for C = αM + βK.
-            const double w1 = 2.0 * M_PI * f1, w2 = 2.0 * M_PI * f2;
-            d.damping.alpha = 2.0 * zeta * w1 * w2 / (w1 + w2);
-            d.damping.beta = 2.0 * zeta / (w1 + w2);
-            d.damping.frequencyLow = f1;
-            d.damping.frequencyHigh = f2;
-            d.damping.ratio = zeta;
+            if (byCoefficients) {
+                d.damping.alpha = t.number("rayleigh_alpha", Range::nonNegative());
+                d.damping.beta = t.number("rayleigh_beta", Range::nonNegative());
+            } else {
+                const double f1 = t.number("frequency_low", Range::positive());
+                const double f2 = t.number("frequency_high", Range::positive());
+                const double zeta = t.number("damping_ratio", Range::halfOpen(0.0, 1.0));
+                if (f2 <= f1) {
+                    t.fail("frequency_high", formatValue(f2),
+                           "a frequency > frequency_low = " + formatValue(f1));
+                }
+                // Chopra, Dynamics of Structures, eq. 11.4.9: ζ at ω1 and ω2 for C = αM + βK.
+                const double w1 = 2.0 * M_PI * f1, w2 = 2.0 * M_PI * f2;
+                d.damping.alpha = 2.0 * zeta * w1 * w2 / (w1 + w2);
+                d.damping.beta = 2.0 * zeta / (w1 + w2);
+                d.damping.frequencyLow = f1;
+                d.damping.frequencyHigh = f2;
+                d.damping.ratio = zeta;
+            }
+            t.finish();
         }
-        t.finish();
     }
 
     {
@@ -276,6 +291,8 @@ std::string definitionText(const TrackDescription& d) {
     o << "mesh = " << d.mesh.sizeUnderTrack << " " << d.mesh.sizeFar << " " << d.mesh.growth
       << " " << d.mesh.sizeAlongTrack << "\n";
     o << "damping = " << d.damping.alpha << " " << d.damping.beta << "\n";
+    // Only when set, so that the keys of Rayleigh-damped models keep their text.
+    if (d.damping.constantRatio > 0.0) o << "damping_constant_ratio = " << d.damping.constantRatio << "\n";
     o << "boundaries = " << d.boundaries.fixedBase << " " << d.boundaries.absorbingCutFaces
       << "\n";
     return o.str();

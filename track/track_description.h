@@ -80,12 +80,21 @@ struct MeshSizes {
     double sizeAlongTrack = 0.0; ///< m
 };
 
-/// Rayleigh damping C = α M + β K (plus the dashpots in FullModel::extraDamping).
+/// Material damping of the whole model (plus the dashpots in FullModel::extraDamping), in one
+/// of two forms:
+///  - Rayleigh, C = α M + β K: ζ(ω) = α/(2ω) + βω/2 (Chopra, Dynamics of Structures, eq.
+///    11.4.3), which dips between the two frequencies it is fitted at;
+///  - constant ratio: ζ on every reduced coordinate (D_ii = 2 ζ ω_i), the frequency-independent
+///    damping measured in soils at small strain (Kramer 1996, §6.4). It exists in the reduced
+///    coordinates only (the Ritz coordinates approximate modes in the dynamic band); a
+///    full-order run refuses it.
 struct RayleighDamping {
-    double alpha = 0.0; ///< 1/s
-    double beta = 0.0;  ///< s
+    double alpha = 0.0; ///< 1/s (0 for the constant-ratio form)
+    double beta = 0.0;  ///< s (0 for the constant-ratio form)
     /// When given by two frequencies and a ratio, what was given (0 otherwise).
     double frequencyLow = 0.0, frequencyHigh = 0.0, ratio = 0.0;
+    /// > 0: the constant-ratio form with this ζ (then alpha = beta = 0).
+    double constantRatio = 0.0;
 };
 
 struct Boundaries {

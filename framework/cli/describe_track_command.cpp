@@ -107,6 +107,7 @@ void runDescribe(const DescribeTrackOptions& o) {
         {"mesh_quality",
          {{"min_scaled_jacobian", mesh.minScaledJacobian}, {"max_aspect_ratio", mesh.maxAspectRatio}}},
         {"rayleigh", {{"alpha_per_s", track.damping.alpha}, {"beta_s", track.damping.beta}}},
+        {"constant_damping_ratio", track.damping.constantRatio},
         {"absorbing_cut_faces", track.boundaries.absorbingCutFaces},
         {"base_nodes_fixed", mesh.baseNodes.size()},
         {"cut_face_nodes", mesh.cutFaceNodes.size()}};
@@ -149,9 +150,13 @@ void runDescribe(const DescribeTrackOptions& o) {
     }
     std::printf("mesh quality: min scaled Jacobian %.3f, max aspect ratio %.1f\n",
                 mesh.minScaledJacobian, mesh.maxAspectRatio);
-    std::printf("Rayleigh damping alpha %.4g 1/s, beta %.4g s; absorbing cut faces %s\n",
-                track.damping.alpha, track.damping.beta,
-                track.boundaries.absorbingCutFaces ? "on" : "off");
+    if (track.damping.constantRatio > 0.0)
+        std::printf("constant-ratio damping %.4g on every reduced coordinate; absorbing cut faces %s\n",
+                    track.damping.constantRatio, track.boundaries.absorbingCutFaces ? "on" : "off");
+    else
+        std::printf("Rayleigh damping alpha %.4g 1/s, beta %.4g s; absorbing cut faces %s\n",
+                    track.damping.alpha, track.damping.beta,
+                    track.boundaries.absorbingCutFaces ? "on" : "off");
 }
 } // namespace
 

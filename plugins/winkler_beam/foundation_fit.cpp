@@ -152,8 +152,13 @@ WinklerBeamProperties fitWinklerRail(const track::TrackDescription& track, doubl
     // c = k² Σ c_i/k_i² = c_p (k/k_p)² + β_R k; the rail's mass-proportional Rayleigh term α m
     // acts on its absolute velocity, like the foundation's dashpot (docs/winkler-beam.md).
     const double ratio = p.foundationStiffness / pad.stiffness;
-    p.foundationDamping = track.damping.alpha * p.massPerLength +
-                          track.damping.beta * p.foundationStiffness + pad.damping * ratio * ratio;
+    // The constant-ratio form: ζ of the beam-on-foundation's own resonance, c = 2 ζ √(k m).
+    const double material = track.damping.constantRatio > 0.0
+                                ? 2.0 * track.damping.constantRatio *
+                                      std::sqrt(p.foundationStiffness * p.massPerLength)
+                                : track.damping.alpha * p.massPerLength +
+                                      track.damping.beta * p.foundationStiffness;
+    p.foundationDamping = material + pad.damping * ratio * ratio;
     return p;
 }
 

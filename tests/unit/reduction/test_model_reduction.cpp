@@ -152,6 +152,37 @@ TEST_F(ModelReduction, CoordinatesAreSortedAndDampingIsSymmetricPositive) {
     EXPECT_NE(red.hash, reducedModelDefinition(full_->definition, other).key);
 }
 
+// The constant-ratio form: the same basis (damping does not enter it), and the reduced damping
+// differs from the Rayleigh model's by exactly diag(2 ζ ω_i − α − β ω_i²); the dashpots' part
+// is the same. A full-order run refuses the form (it has no full-order matrix).
+TEST_F(ModelReduction, ConstantRatioDampingIsTwoZetaOmegaOnEveryCoordinate) {
+    FullModel constant = *full_;
+    constant.constantDampingRatio = 0.04;
+    const ReducedModel red = reduceModel(constant, ReductionSettings{});
+    const ReducedModel& rayleigh = *reduced_;
+    ASSERT_EQ(red.dynamicCount, rayleigh.dynamicCount);
+    // Same operations on the same matrices: the bases agree bit for bit.
+    ASSERT_EQ(red.omegaSquared, rayleigh.omegaSquared);
+    Eigen::MatrixXd expected = rayleigh.damping;
+    for (int i = 0; i < red.dynamicCount; ++i) {
+        const double w = std::sqrt(red.omegaSquared[i]);
+        expected(i, i) += 2.0 * 0.04 * w - (full_->rayleighAlpha + full_->rayleighBeta * w * w);
+    }
+    // One subtraction and addition of terms ≤ the largest entry: 1e-12 of the norm.
+    EXPECT_LT((red.damping - expected).norm(), 1e-12 * expected.norm());
+    MovingAxleLoads loads;
+    loads.axleOffsets = {0.0};
+    loads.wheelLoad = 1e5;
+    NewmarkSettings ns;
+    ns.duration = 1e-3;
+    try {
+        runFullOrderNewmark(constant, loads, ns);
+        ADD_FAILURE() << "full order accepted constant-ratio damping";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("constant_ratio"), std::string::npos) << e.what();
+    }
+}
+
 // Rational-Krylov interpolation: with a block at shift σ = (2π f)² started from the whole
 // static block, the undamped full-order harmonic response (K − σM)⁻¹F to any rail load at
 // that frequency lies in the basis, so the reduced one (a Galerkin projection) equals it.

@@ -94,3 +94,40 @@ TEST(TrackDescription, RefusesFoundationNarrowerThanEmbankment) {
     expectRefused(withValue(heavyHaulText(), "foundation", "width", "30"),
                   {"foundation.width", "30", "35.1"});
 }
+
+namespace {
+// The heavy-haul text with its [damping] table's three lines replaced by `lines`.
+std::string withDamping(const std::string& lines) {
+    std::string t = heavyHaulText();
+    const size_t a = t.find("frequency_low = 2.0");
+    const size_t b = t.find("damping_ratio = 0.05");
+    if (a == std::string::npos || b == std::string::npos) throw std::runtime_error("no [damping] lines");
+    return t.replace(a, t.find('\n', b) - a, lines);
+}
+} // namespace
+
+TEST(TrackDescription, ConstantRatioDampingReplacesRayleigh) {
+    const TrackDescription d =
+        parseTrackDescription(withDamping("form = \"constant_ratio\"\ndamping_ratio = 0.04"), "c.toml");
+    EXPECT_EQ(d.damping.constantRatio, 0.04);
+    EXPECT_EQ(d.damping.alpha, 0.0);
+    EXPECT_EQ(d.damping.beta, 0.0);
+    // The form is part of the model's definition (a different model, a different cache key).
+    const TrackDescription rayleigh = parseTrackDescription(heavyHaulText(), "r.toml");
+    EXPECT_NE(definitionText(d), definitionText(rayleigh));
+    // form = "rayleigh" spelled out is the default form.
+    const TrackDescription spelled = parseTrackDescription(
+        withDamping("form = \"rayleigh\"\nfrequency_low = 2.0\nfrequency_high = 80.0\ndamping_ratio = 0.05"),
+        "s.toml");
+    EXPECT_EQ(definitionText(spelled), definitionText(rayleigh));
+}
+
+TEST(TrackDescription, RefusesBadDampingForms) {
+    expectRefused(withDamping("form = \"hysteretic\"\ndamping_ratio = 0.04"),
+                  {"damping.form", "hysteretic", "constant_ratio"});
+    expectRefused(withDamping("form = \"constant_ratio\"\ndamping_ratio = 0.04\nfrequency_low = 2.0"),
+                  {"damping.frequency_low", "only damping_ratio"});
+    expectRefused(withDamping("form = \"constant_ratio\"\ndamping_ratio = 0.0"),
+                  {"damping.damping_ratio", "0", "> 0"});
+    expectRefused(withDamping("form = \"constant_ratio\""), {"damping.damping_ratio"});
+}
