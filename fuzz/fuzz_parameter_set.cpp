@@ -14,14 +14,14 @@ namespace {
 using T = trackbed::ParameterSpec::Type;
 trackbed::ParameterSet makeSet() {
     return trackbed::ParameterSet({
-        {"preset", T::String, "full", 0, 0, {"full", "quick"}, ""},
-        {"speeds", T::NumberList, "5,50", 1, 120, {}, ""},
-        {"cars", T::Integer, "8", 1, 20, {}, ""},
-        {"count", T::Integer, "1", -1e308, 1e308, {}, ""},
-        {"track", T::String, "heavy-haul", 0, 0, {}, ""},
-        {"irregularity", T::Boolean, "true", 0, 0, {}, ""},
-        {"sato_A", T::Number, "4.15e-8", 0, 1e-5, {}, ""},
-        {"time_step", T::Number, "1e-4", 1e-6, 1e-2, {}, ""},
+        {"preset", T::String, "full", 0, 0, {"full", "quick"}, "", ""},
+        {"speeds", T::NumberList, "5,50", 1, 120, {}, "", ""},
+        {"cars", T::Integer, "8", 1, 20, {}, "", ""},
+        {"count", T::Integer, "1", -1e308, 1e308, {}, "", ""},
+        {"track", T::String, "heavy-haul", 0, 0, {}, "", ""},
+        {"irregularity", T::Boolean, "true", 0, 0, {}, "", ""},
+        {"sato_A", T::Number, "4.15e-8", 0, 1e-5, {}, "", ""},
+        {"time_step", T::Number, "1e-4", 1e-6, 1e-2, {}, "", ""},
     });
 }
 } // namespace

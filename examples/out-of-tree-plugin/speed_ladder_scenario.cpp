@@ -34,7 +34,8 @@ public:
         speeds.defaultValue = "60,80,100";
         speeds.min = 5.0;
         speeds.max = 200.0;
-        speeds.help = "train speeds to run, km/h";
+        speeds.help = "train speeds to run";
+        speeds.unit = "km/h";
         return {speeds};
     }
 

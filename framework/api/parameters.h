@@ -17,6 +17,8 @@ struct ParameterSpec {
     double max = 1e308;
     std::vector<std::string> choices; ///< for strings: allowed values (empty = any)
     std::string help;
+    /// Unit of a number or of every element of a list, SI ("m/s", "t", "Hz"; "" = none).
+    std::string unit;
 };
 
 /// Parameter values after checking against their specs. Getters return the default when the

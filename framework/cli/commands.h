@@ -12,6 +12,7 @@ namespace trackbed::cli {
 void addListCommand(CLI::App& app);              // list_command.cpp
 void addDescribeVehicleCommand(CLI::App& describe); // describe_vehicle_command.cpp
 void addDescribeTrackCommand(CLI::App& describe);   // describe_track_command.cpp
+void addDescribeScenarioCommand(CLI::App& describe); // describe_scenario_command.cpp
 void addStaticCommand(CLI::App& app);            // static_command.cpp
 void addModesCommand(CLI::App& app);             // modes_command.cpp
 void addExportCommand(CLI::App& app);            // export_command.cpp

@@ -12,10 +12,11 @@ int main(int argc, char** argv) {
         app.require_subcommand(1);
 
         trackbed::cli::addListCommand(app);
-        CLI::App* describe = app.add_subcommand("describe", "Describe a vehicle or a track");
+        CLI::App* describe = app.add_subcommand("describe", "Describe a vehicle, a track or a scenario");
         describe->require_subcommand(1);
         trackbed::cli::addDescribeVehicleCommand(*describe);
         trackbed::cli::addDescribeTrackCommand(*describe);
+        trackbed::cli::addDescribeScenarioCommand(*describe);
         trackbed::cli::addStaticCommand(app);
         trackbed::cli::addModesCommand(app);
         trackbed::cli::addExportCommand(app);

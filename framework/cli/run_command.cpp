@@ -93,7 +93,9 @@ void addRunCommand(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
     CLI::App* cmd = app.add_subcommand("run", "Run a scenario: its cases, then its tables and plots");
     cmd->add_option("scenario", options->scenario, "Scenario name (see `trackbed list`)")->required();
-    cmd->add_option("--set", options->sets, "Set a scenario parameter: key=value (repeatable)");
+    cmd->add_option("--set", options->sets,
+                    "Set a scenario parameter: key=value (repeatable); the keys: `trackbed "
+                    "describe scenario NAME`");
     cmd->add_option("--params", options->paramsFile, "TOML file of scenario parameters");
     cmd->add_option("--out", options->outDir, "Output folder (default trackbed-out)");
     cmd->add_option("--cache", options->cacheDir, "Reduced-model cache folder (default OUT/cache)");

@@ -75,47 +75,49 @@ public:
         using T = ParameterSpec::Type;
         return {
             {"preset", T::String, "full", 0, 0, {"full", "quick"},
-             "full: the study's sweep; quick: 30 t at 5, 60, 100 km/h (minutes on 2 cores)"},
+             "full: the study's sweep; quick: 30 t at 5, 60, 100 km/h (minutes on 2 cores)", ""},
             {"axle_loads", T::NumberList, "23,25,27,30", 21, 30, {},
-             "axle loads (t); each selects vehicles/wagon-<load>t.urdf"},
+             "axle loads (t); each selects vehicles/wagon-<load>t.urdf", "t"},
             {"speeds", T::NumberList, "5,50,55,60,65,70,75,80,85,90,95,100", 1, 120, {},
-             "speeds (km/h) of the dynamic runs; reference_speed among them is the static reference"},
+             "speeds (km/h) of the dynamic runs; reference_speed among them is the static reference",
+             "km/h"},
             {"reference_speed", T::Number, "5", 0.5, 30, {},
              "speed (km/h) of the static reference run (no irregularity), run for every axle load "
-             "whether or not `speeds` lists it; the other speeds must be faster"},
-            {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)"},
-            {"cars", T::Integer, "8", 1, 20, {}, "cars per train"},
+             "whether or not `speeds` lists it; the other speeds must be faster", "km/h"},
+            {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)", ""},
+            {"cars", T::Integer, "8", 1, 20, {}, "cars per train", ""},
             {"consist", T::String, "", 0, 0, {},
              "a consist file (name in vehicles/consists/ or path) for a mixed train, e.g. a "
              "locomotive and wagons; replaces wagon-<load>t × cars; axle_loads must then list "
-             "one value, the label of its tables"},
-            {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)"},
+             "one value, the label of its tables", ""},
+            {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)", ""},
             {"coupling", T::String, "track_subgrade", 0, 0, {},
              "the track model the train runs on: a registered coupling (trackbed list); "
-             "track_subgrade: the reduced 3D FE model"},
+             "track_subgrade: the reduced 3D FE model", ""},
             {"irregularity", T::Boolean, "true", 0, 0, {},
-             "false: every run on a smooth track (checks and studies of the track alone)"},
-            {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity"},
+             "false: every run on a smooth track (checks and studies of the track alone)", ""},
+            {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity", ""},
             // The study names the Sato spectrum but not its A (published range 4.15e-8 … 5e-7,
             // docs/contact.md). Default: the A that makes the rail-top PSD continuous at the
             // FRA/Sato switch wavelength (contact/irregularity_spectra.h), chosen by that
             // physical criterion and not against the study's results; 1.80e-7 for class 6.
             {"sato_A", T::String, "continuous", 0, 0, {},
              "Sato short-wave coefficient (m²·(rad/m)²), a number in [0, 1e-5], or \"continuous\": "
-             "the value that makes the rail-top PSD continuous with the FRA class's at the 1 m switch"},
+             "the value that makes the rail-top PSD continuous with the FRA class's at the 1 m switch",
+             "m²·(rad/m)²"},
             {"static_method", T::String, "quasi-static", 0, 0, {"quasi-static", "dynamic"},
-             "how the static-reference run is computed"},
+             "how the static-reference run is computed", ""},
             {"track_damping", T::String, "full", 0, 0, {"full", "modal"},
-             "full: reduced damping matrix as projected; modal: its diagonal only (faster)"},
+             "full: reduced damping matrix as projected; modal: its diagonal only (faster)", ""},
             // 2.5e-4 s with velocity Verlet: on the default track (30 t, 100 km/h, 8 cars) the
             // maxima are within 0.1 % (stress) and 1.9 % (acceleration; 0.4 % below 100 Hz) of
             // RK3 at 6.25e-5 s, at a third of RK3's cost at 2.5e-4 s (docs/coupling.md, "Time
             // step and integrator"); the dynamic band ends at 300 Hz, ω·dt = 0.47.
-            {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)"},
+            {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)", "s"},
             {"integrator", T::String, "auto", 0, 0, {"auto", "verlet", "rk3"},
              "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three; auto: "
-             "Verlet where it is stable at the step for the track model, else RK3"},
-            {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
+             "Verlet where it is stable at the step for the track model, else RK3", ""},
+            {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)", "Hz"},
         };
     }
 

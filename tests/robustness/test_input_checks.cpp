@@ -191,12 +191,12 @@ TEST(InputChecksVehicle, EveryRemainingRowNamesFileElementAndValue) {
 // framework/run/parameters.cpp: rows tests/unit/framework does not cover.
 TEST(InputChecksParameters, EveryRemainingRowNamesSourceKeyAndValue) {
     using T = ParameterSpec::Type;
-    ParameterSet p({{"speeds", T::NumberList, "5", 1, 120, {}, ""},
-                    {"cars", T::Integer, "1", 1, 20, {}, ""},
-                    {"irregularity", T::Boolean, "true", 0, 0, {}, ""},
-                    {"sato_A", T::Number, "0", 0, 1e-5, {}, ""},
+    ParameterSet p({{"speeds", T::NumberList, "5", 1, 120, {}, "", ""},
+                    {"cars", T::Integer, "1", 1, 20, {}, "", ""},
+                    {"irregularity", T::Boolean, "true", 0, 0, {}, "", ""},
+                    {"sato_A", T::Number, "0", 0, 1e-5, {}, "", ""},
                     // Declared without a useful range: only the 2^53 limit applies.
-                    {"count", T::Integer, "1", -1e308, 1e308, {}, ""}});
+                    {"count", T::Integer, "1", -1e308, 1e308, {}, "", ""}});
     const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> rows = {
         {"speeds", "", {"src", "speeds", "\"\"", "comma-separated list"}},
         {"speeds", "5,,6", {"speeds", "\"\"", "comma-separated list"}},
@@ -217,7 +217,7 @@ TEST(InputChecksParameters, EveryRemainingRowNamesSourceKeyAndValue) {
     p.set("count", "-9007199254740992", "src");
     EXPECT_EQ(p.integer("count"), -9007199254740992L) << "2^53 is still an exact integer";
     // A bad default is the scenario's fault, caught when its parameters are declared.
-    expectInputError([] { ParameterSet({{"x", T::Number, "abc", 0, 1, {}, ""}}); },
+    expectInputError([] { ParameterSet({{"x", T::Number, "abc", 0, 1, {}, "", ""}}); },
                      {"default of scenario parameter", "x", "\"abc\""}, "bad default");
 }
 

@@ -10,10 +10,10 @@ using trackbed::ParameterSpec;
 namespace {
 ParameterSet makeSet() {
     using T = ParameterSpec::Type;
-    return ParameterSet({{"speeds", T::NumberList, "5,50,100", 1, 120, {}, "km/h"},
-                         {"cars", T::Integer, "8", 1, 20, {}, "cars"},
-                         {"method", T::String, "a", 0, 0, {"a", "b"}, "m"},
-                         {"dt", T::Number, "1e-4", 1e-6, 1e-2, {}, "s"}});
+    return ParameterSet({{"speeds", T::NumberList, "5,50,100", 1, 120, {}, "km/h", ""},
+                         {"cars", T::Integer, "8", 1, 20, {}, "cars", ""},
+                         {"method", T::String, "a", 0, 0, {"a", "b"}, "m", ""},
+                         {"dt", T::Number, "1e-4", 1e-6, 1e-2, {}, "s", ""}});
 }
 } // namespace
 

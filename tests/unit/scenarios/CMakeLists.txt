@@ -13,3 +13,10 @@ trackbed_add_gtest(test_heavy_haul_study_report LABEL unit SOURCES test_heavy_ha
 target_compile_definitions(test_heavy_haul_study_report PRIVATE
   STUDY_PLUGIN_DIR="$<TARGET_FILE_DIR:heavy_haul_study>")
 add_dependencies(test_heavy_haul_study_report heavy_haul_study)
+
+# `trackbed describe scenario` against the scenario's own parameter list.
+trackbed_add_gtest(test_describe_scenario LABEL unit SOURCES test_describe_scenario.cpp
+  LIBRARIES trackbed_framework)
+target_compile_definitions(test_describe_scenario PRIVATE
+  STUDY_PLUGIN_DIR="$<TARGET_FILE_DIR:heavy_haul_study>" TRACKBED_CLI="$<TARGET_FILE:trackbed>")
+add_dependencies(test_describe_scenario heavy_haul_study trackbed)
