@@ -226,6 +226,11 @@ static TrackDescription readFromTable(TomlTable root) {
         d.boundaries.absorbingCutFaces = t.boolean("absorbing_cut_faces");
         t.finish();
     }
+    // Tables the couplings read from the same file. They do not change the FE model, so they
+    // are neither read here nor part of definitionText (the reduced model's cache key):
+    // [contact] (contact/contact_model_spec.h) and [fe_section] (the track_subgrade
+    // coupling's hand-over, docs/coupling.md). Their readers check their keys.
+    for (const char* other : {"contact", "fe_section"}) (void)root.optionalTable(other);
     root.finish();
 
     // Cross-checks between tables.

@@ -9,6 +9,7 @@ add_library(trackbed_track_subgrade_core STATIC
   irregularity_source.cpp
   nonnegative_least_squares.cpp
   reduced_model_source.cpp
+  section_handover.cpp
   section_receptance.cpp
   track_subgrade_coupling.cpp
   track_subgrade_force.cpp

@@ -40,13 +40,14 @@ double largestEigenvalue(const Eigen::MatrixXd& D) {
 } // namespace
 
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
-                                 double fastenerSpacing, bool modalDamping, ModelStore* store) {
+                                 double fastenerSpacing, bool modalDamping, ModelStore* store,
+                                 int handoverBays) {
     CoupledTrack ct;
     ct.reduced = reduced;
     const track::ReducedModel& rm = *reduced;
     const int nd = rm.dynamicCount;
     ct.dynamicCount = nd;
-    ct.blendLength = kBlendBays * fastenerSpacing;
+    ct.blendLength = handoverBays * fastenerSpacing;
     ct.omegaSquaredDynamic = rm.omegaSquared.head(nd);
     ct.dampingDiagonal = rm.damping.diagonal();
     ct.modalDamping = modalDamping || rm.dampingIsDiagonal;

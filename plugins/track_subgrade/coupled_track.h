@@ -6,7 +6,8 @@
 // Wheels inside the FE section load the reduced model; wheels outside run on an equivalent
 // track (equivalent_track.h) whose vertical point receptance matches the section's at
 // mid-length. Near each end of the FE section a blending weight s(x) (0 outside, 1 inside, a
-// smooth C¹ ramp over `blendLength`, kBlendBays fastener bays) shares each wheel's load between
+// smooth C¹ ramp over `blendLength`, a whole number of fastener bays: the track description's
+// [fe_section] handover_bays, default kBlendBays) shares each wheel's load between
 // the two tracks, and the rail height the wheel sees is the same weighted mean, so a wheel
 // enters without a jump.
 #pragma once
@@ -22,9 +23,10 @@
 
 namespace trackbed::track_subgrade {
 
-/// The hand-over zone at each end of the section, in fastener bays: long enough for a smooth
-/// hand-over at heavy-haul speeds (3 m for 0.6 m bays: 0.11 s at 100 km/h), short against a
-/// 40 m model, and a whole number of bays so that it spans the same sleeper pattern at both ends.
+/// The default hand-over zone at each end of the section, in fastener bays: long enough for a
+/// smooth hand-over at heavy-haul speeds (3 m for 0.6 m bays: 0.11 s at 100 km/h), short
+/// against a 40 m model, and a whole number of bays so that it spans the same sleeper pattern
+/// at both ends. With other bays or speeds choose [fe_section] handover_bays (docs/coupling.md).
 constexpr int kBlendBays = 5;
 
 struct CoupledTrack {
@@ -62,7 +64,7 @@ struct CoupledTrack {
 };
 
 /// Builds the run-time data. `fastenerSpacing` (m, the track description's) sets the blend
-/// length (kBlendBays bays) and where the equivalent track's receptance is matched.
+/// length (`handoverBays` bays) and where the equivalent track's receptance is matched.
 /// `modalDamping`: drop the off-diagonal terms of the reduced damping (the coupling through
 /// fastener dampers and boundary dashpots); cost per evaluation then falls from O(nd²) to
 /// O(nd). Its effect on the probe maxima is measured in tests/validation/coupled. The
@@ -70,7 +72,7 @@ struct CoupledTrack {
 /// host's; null: fitted here).
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
                                  double fastenerSpacing, bool modalDamping,
-                                 ModelStore* store = nullptr);
+                                 ModelStore* store = nullptr, int handoverBays = kBlendBays);
 
 /// Irregularity the wheels see: vertical (m, rail top higher = positive) per rail at x.
 using VerticalIrregularity = std::function<double(int rail, double x)>;

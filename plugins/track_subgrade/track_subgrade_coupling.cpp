@@ -1,13 +1,16 @@
 #include "plugins/track_subgrade/track_subgrade_coupling.h"
 
 #include "common/input_error.h"
+#include "contact/contact_model_spec.h"
 #include "contact/hertz_contact.h"
 #include "plugins/track_subgrade/irregularity_source.h"
 #include "plugins/track_subgrade/reduced_model_source.h"
+#include "plugins/track_subgrade/section_handover.h"
 #include "track/resolved_band.h"
 #include "track/track_description.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <sstream>
@@ -16,27 +19,57 @@
 namespace trackbed::track_subgrade {
 
 namespace {
-/// A wheel out of contact longer than this has left the rail (s).
-constexpr double kMaxLossOfContact = 0.05;
-/// Below this speed creep is off (m/s, 20 km/h). Kalker's forces act on creepages of the
-/// order velocity/V, so their damping grows as f22/V (about 7e6 N·s/m on a 1.1 t wheelset
-/// at 5 km/h): stiffer than an explicit step of 1e-4 s can follow. The slow runs are the
-/// static reference on a straight, laterally unexcited track, where the creep forces only
-/// damp a lateral motion that is not there.
-constexpr double kCreepMinSpeed = 20.0 / 3.6;
-/// Lateral wheelset displacement at which the flange would have climbed the rail (m).
-constexpr double kDerailmentLateral = 0.03;
+
+/// Every wheelset's profile table has the cost of one contact search per 0.1 mm (a few ms):
+/// wheelsets of one radius and contact spacing share theirs.
+std::shared_ptr<const contact::ContactGeometryTable>
+profileTableFor(const contact::ContactModelSpec& spec, double railLateralPosition,
+                const CoupledWheelset& ws,
+                std::vector<std::pair<std::array<double, 2>, std::shared_ptr<const contact::ContactGeometryTable>>>& made) {
+    const std::array<double, 2> key{ws.wheelRadius, ws.contactHalfSpacing};
+    for (const auto& m : made)
+        if (m.first == key) return m.second;
+    contact::WheelRailPlacement p;
+    p.nominalRollingRadius = ws.wheelRadius;
+    p.tapeCircleOffset = ws.contactHalfSpacing;
+    p.railCentreOffset = railLateralPosition; // the track description's rail centre lines
+    p.railCant = spec.railCant;
+    auto table = std::make_shared<const contact::ContactGeometryTable>(*spec.wheelProfile,
+                                                                        *spec.railProfile, p);
+    // Hertz needs a convex relative curvature at every contact the wheelset may reach; a
+    // conformal pair (a worn hollow tread on a flat crown) is said here, not mid-run.
+    for (double y = -p.maxDisplacement; y <= p.maxDisplacement; y += p.step) {
+        for (const contact::WheelContactGeometry& g : {table->left(y), table->right(y)}) {
+            try {
+                (void)contact::calcHertzEllipseShape(g.curvatures, spec.steel(), spec.steel());
+            } catch (const NumericalError& e) {
+                std::ostringstream msg;
+                msg << "contact geometry: " << contact::describeTreadGeometry(spec)
+                    << " gives no Hertz ellipse at wheelset displacement " << y * 1e3 << " mm ("
+                    << e.what() << ")";
+                throw NumericalError(msg.str());
+            }
+        }
+    }
+    made.push_back({key, table});
+    return table;
+}
+
 } // namespace
 
 PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     setup_ = setup;
+    // The tables beside the FE model's first: a bad key stops the run before a model is built.
+    const track::TrackDescription desc = track::readTrackDescription(setup.trackFile);
+    contact_ = contact::readTrackContactModel(setup.trackFile);
+    const SectionHandover handover = readSectionHandover(setup.trackFile, desc);
+    railLateralPosition_ = desc.rail.lateralPosition;
     ReducedModelOrigin origin;
     std::shared_ptr<const track::ReducedModel> reduced = loadOrBuildReducedModel(
         setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin);
     origin_ = origin.how;
-    CoupledTrack ct = prepareCoupledTrack(
-        reduced, track::readTrackDescription(setup.trackFile).fastener.spacing, setup.modalDamping,
-        setup.models);
+    CoupledTrack ct = prepareCoupledTrack(reduced, desc.fastener.spacing, setup.modalDamping,
+                                          setup.models, handover.bays);
     ct.sectionLoaded = loadSection_;
     track_ = std::make_shared<CoupledTrack>(std::move(ct));
     PreparedTrack out;
@@ -72,16 +105,31 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
                                              train.frontAxleX0 + 0.5, track_->sectionStart - 1.0);
     std::vector<WheelContact> wheels;
     std::vector<WheelsetCreepModel> creep;
+    const contact::ContactModelSpec& cs = contact_;
     CreepSettings creepSettings;
-    creepSettings.enabled = train.speed >= kCreepMinSpeed;
+    creepSettings.enabled = train.speed >= cs.creepMinSpeed;
+    creepSettings.conicity = cs.conicity;
+    creepSettings.railCrownRadius = cs.railCrownRadius;
+    creepSettings.shearModulus = cs.shearModulus;
+    creepSettings.poissonRatio = cs.creepPoissonRatio;
+    creepSettings.steel = cs.steel();
+    creepSettings.saturation = cs.saturation;
     creepOn_ = creepSettings.enabled;
+    const bool profiles = cs.geometry == contact::TreadGeometry::Profiles;
+    std::vector<std::pair<std::array<double, 2>, std::shared_ptr<const contact::ContactGeometryTable>>> tables;
     wheelsets_.clear();
     for (const auto& ws : train.wheelsets) {
         wheelsets_.push_back(ws.body);
-        creep.push_back(makeWheelsetCreepModel(creepSettings, ws.wheelRadius, ws.contactHalfSpacing));
-        // Zhai's contact constant for a worn (LM-type) freight tread,
-        // docs/reference/contact-tables.md §1.2.
-        const double G = contact::zhaiContactConstant(ws.wheelRadius, contact::TreadType::Worn);
+        CreepSettings wsSettings = creepSettings;
+        if (profiles) wsSettings.profiles = profileTableFor(cs, railLateralPosition_, ws, tables);
+        creep.push_back(makeWheelsetCreepModel(wsSettings, ws.wheelRadius, ws.contactHalfSpacing));
+        // The [contact] table's source of G (default: Zhai's fit for a worn LM-type freight
+        // tread, docs/reference/contact-tables.md §1.2); a Hertz ellipse takes the curvatures
+        // of the centred wheelset.
+        const contact::ContactCurvatures centred =
+            profiles ? wsSettings.profiles->left(0.0).curvatures
+                     : contact::equivalentConeCurvatures(cs, ws.wheelRadius);
+        const double G = contact::contactConstantOf(cs, ws.wheelRadius, centred);
         for (int side = 0; side < 2; ++side) {
             WheelContact w;
             w.body = ws.body;
@@ -165,19 +213,20 @@ void TrackSubgradeCoupling::check(const SimTK::State& state) const {
             lostSince[j] = -1.0;
         } else if (lostSince[j] < 0.0) {
             lostSince[j] = state.getTime();
-        } else if (state.getTime() - lostSince[j] > kMaxLossOfContact) {
+        } else if (state.getTime() - lostSince[j] > contact_.maxLossOfContact) {
             std::ostringstream msg;
             msg << "wheel " << j / 2 + 1 << (j % 2 ? " right" : " left") << " lost contact for more than "
-                << kMaxLossOfContact << " s at t = " << state.getTime() << " s, x = " << e.x[j] << " m";
+                << contact_.maxLossOfContact << " s ([contact] max_loss_of_contact_time) at t = " << state.getTime() << " s, x = " << e.x[j] << " m";
             throw NumericalError(msg.str());
         }
     }
     for (const auto& ws : wheelsets_) {
         const SimTK::Vec3 p = ws.getBodyOriginLocation(state);
-        if (std::abs(p[1]) > kDerailmentLateral) {
+        if (std::abs(p[1]) > contact_.derailmentLateral) {
             std::ostringstream msg;
             msg << "a wheelset left the rail head (lateral displacement " << p[1] * 1e3
-                << " mm) at t = " << state.getTime() << " s, x = " << p[0] << " m";
+                << " mm, beyond [contact] derailment_lateral_displacement = "
+                << contact_.derailmentLateral * 1e3 << " mm) at t = " << state.getTime() << " s, x = " << p[0] << " m";
             throw NumericalError(msg.str());
         }
     }
@@ -233,7 +282,12 @@ CouplingSummary TrackSubgradeCoupling::summary() const {
         {"equivalent_track_max_magnitude_error", track_->equivalent.maxMagnitudeError},
         {"equivalent_track_max_phase_error_deg", track_->equivalent.maxPhaseError * 180.0 / M_PI},
     };
-    s.texts = {{"creep", creepOn_ ? "Kalker linear" : "off"}};
+    s.numbers.push_back({"creep_min_speed_kmh", contact_.creepMinSpeed * 3.6});
+    s.numbers.push_back({"derailment_lateral_displacement_m", contact_.derailmentLateral});
+    s.numbers.push_back({"max_loss_of_contact_s", contact_.maxLossOfContact});
+    s.texts = {{"creep", creepOn_ ? "Kalker linear" : "off"},
+               {"contact_constant", contact::describeContactConstant(contact_)},
+               {"creep_geometry", contact::describeTreadGeometry(contact_)}};
     s.origin = origin_;
     if (force_) {
         s.trackSeconds = force_->trackSeconds();

@@ -5,6 +5,7 @@
 // Frame: track frame = Simbody Ground (x along the track, y left, z up); SI units.
 #pragma once
 
+#include "contact/contact_model_spec.h"
 #include "framework/api/track_coupling.h"
 #include "plugins/track_subgrade/coupled_track.h"
 #include "plugins/track_subgrade/track_subgrade_force.h"
@@ -42,6 +43,8 @@ private:
     bool loadSection_ = true;
     std::string origin_; ///< how the reduced model was obtained (cache hit, built in … s)
     bool creepOn_ = false;
+    contact::ContactModelSpec contact_; ///< the track description's [contact] table
+    double railLateralPosition_ = 0.0;  ///< m, the track description's rail centre lines
     std::shared_ptr<const CoupledTrack> track_;
     std::vector<SimTK::MobilizedBody> wheelsets_; ///< for the derailment check
     TrackSubgradeForce* force_ = nullptr; // owned by the Simbody force subsystem

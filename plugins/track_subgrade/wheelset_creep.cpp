@@ -10,16 +10,22 @@ WheelsetCreepModel makeWheelsetCreepModel(const CreepSettings& settings, double 
                                           double halfSpacing) {
     WheelsetCreepModel m;
     m.settings = settings;
-    m.nominalRadius = nominalRadius;
     m.halfSpacing = halfSpacing;
+    if (settings.profiles) {
+        // The centred wheelset rolls on r(0) of its profiles, which differs from the tape
+        // circle radius by the profile's dr at the contact: spinning at V/r(0) keeps the
+        // longitudinal creepage zero when centred, as on the cone.
+        m.nominalRadius = settings.profiles->left(0.0).point.rollingRadius;
+        return m;
+    }
+    m.nominalRadius = nominalRadius;
     const double delta = std::atan(settings.conicity);
     contact::ContactCurvatures k;
     k.wheelRolling = std::cos(delta) / nominalRadius; // 2A, docs/reference/contact-tables.md §2.4
     k.wheelLateral = 0.0;                              // conical tread: straight generator
     k.railRolling = 0.0;                               // straight rail
     k.railLateral = 1.0 / settings.railCrownRadius;
-    const contact::ElasticMaterial steel;
-    m.ellipse = contact::calcHertzEllipseShape(k, steel, steel);
+    m.ellipse = contact::calcHertzEllipseShape(k, settings.steel, settings.steel);
     return m;
 }
 
@@ -48,16 +54,32 @@ WheelsetCreepForces calcWheelsetCreepForces(const WheelsetCreepModel& m,
     k.speed = speed;
     k.nominalRollingRadius = m.nominalRadius;
     (void)ey;
-    const double lambda = m.settings.conicity;
-    const double delta = std::atan(lambda);
-    contact::WheelContactPoint left{m.nominalRadius + lambda * k.lateralDisplacement, delta, m.halfSpacing};
-    contact::WheelContactPoint right{m.nominalRadius - lambda * k.lateralDisplacement, delta, m.halfSpacing};
-    const contact::WheelsetCreepages c = contact::calcWheelsetCreepages(k, left, right);
+    contact::WheelContactPoint point[2];
+    contact::ContactCurvatures curvatures[2];
+    const contact::ContactGeometryTable* table = m.settings.profiles.get();
+    if (table) {
+        const contact::WheelContactGeometry l = table->left(k.lateralDisplacement);
+        const contact::WheelContactGeometry r = table->right(k.lateralDisplacement);
+        point[0] = l.point;
+        point[1] = r.point;
+        curvatures[0] = l.curvatures;
+        curvatures[1] = r.curvatures;
+    } else {
+        const double lambda = m.settings.conicity;
+        const double delta = std::atan(lambda);
+        point[0] = {m.nominalRadius + lambda * k.lateralDisplacement, delta, m.halfSpacing};
+        point[1] = {m.nominalRadius - lambda * k.lateralDisplacement, delta, m.halfSpacing};
+    }
+    const contact::WheelsetCreepages c = contact::calcWheelsetCreepages(k, point[0], point[1]);
     const double loads[2] = {loadLeft, loadRight};
     const contact::Creepages* creep[2] = {&c.left, &c.right};
     for (int s = 0; s < 2; ++s) {
         if (loads[s] <= 0.0) continue; // no contact, no creep force
-        const contact::HertzEllipse e = m.ellipse.atLoad(loads[s]);
+        const double delta = point[s].contactAngle;
+        const contact::HertzEllipse e =
+            table ? contact::calcHertzEllipseShape(curvatures[s], m.settings.steel, m.settings.steel)
+                        .atLoad(loads[s])
+                  : m.ellipse.atLoad(loads[s]);
         const contact::CreepCoefficients f =
             contact::calcCreepCoefficients(e.a, e.b, m.settings.shearModulus, m.settings.poissonRatio);
         const contact::CreepForces F = contact::calcCreepForces(f, *creep[s], loads[s], m.settings.saturation);

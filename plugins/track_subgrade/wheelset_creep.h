@@ -1,19 +1,28 @@
 // Kalker linear creep forces on the two wheels of a wheelset (contact/ library), from the
 // wheelset's motion in the track frame and the wheel loads of this evaluation.
 //
-// Geometry: an equivalent conical tread (conicity λ, contact angle atan λ on both wheels,
-// rolling radii r0 ± λy) on a rail head of crown radius R; the Hertz ellipse is solved once
-// for 1 N and scaled with the load (a, b ∝ P^{1/3}). Frames: track frame (x along the track,
-// y left, z up); the forces are returned in the track frame, applied at the contact points.
+// Geometry, as the track description's [contact] table chooses (contact_model_spec.h):
+// - an equivalent conical tread (conicity λ, contact angle atan λ on both wheels, rolling
+//   radii r0 ± λy) on a rail head of crown radius R; the Hertz ellipse is solved once for 1 N
+//   and scaled with the load (a, b ∝ P^{1/3});
+// - or wheel and rail profiles: rolling radius, contact angle, contact position and
+//   curvatures of each wheel looked up at the wheelset's lateral displacement
+//   (contact_geometry.h), the ellipse solved at every evaluation from those curvatures.
+// Frames: track frame (x along the track, y left, z up); the forces are returned in the
+// track frame, applied at the contact points.
 // Limits (docs/coupling.md): the normal force stays vertical, the lateral creep reactions on
-// the rails are not passed to the track model (its reduced rows are vertical only), and the
-// alignment irregularity is not applied.
+// the rails are not passed to the track model (its reduced rows are vertical only), the
+// alignment irregularity is not applied, and the forces act at the wheelset's fixed contact
+// stations (with profiles the contact point moves by a few mm, which is not followed).
 #pragma once
 
+#include "contact/contact_geometry.h"
 #include "contact/hertz_ellipse.h"
 #include "contact/kalker_creep.h"
 
 #include <Simbody.h>
+
+#include <memory>
 
 namespace trackbed::track_subgrade {
 
@@ -23,15 +32,20 @@ struct CreepSettings {
     double railCrownRadius = 0.30; ///< m: 60/75 kg/m rail head (docs/reference/contact-tables.md §1.4)
     double shearModulus = 8.24e10; ///< Pa: E = 2.06e11, ν = 0.25 (docs/reference/contact-tables.md §3.5)
     double poissonRatio = 0.25;    ///< Kalker's table column used
+    contact::ElasticMaterial steel; ///< wheel and rail, for the Hertz ellipse
     contact::CreepSaturation saturation; ///< off by default
+    /// The wheelset's contact geometry from profiles (built for its radius and contact
+    /// spacing); null: the equivalent cone above.
+    std::shared_ptr<const contact::ContactGeometryTable> profiles;
 };
 
 /// Precomputed per wheelset: the unit-load ellipse of its wheels.
 struct WheelsetCreepModel {
     CreepSettings settings;
+    /// Rolling radius of the centred wheelset (m): the wheelset spins at V over it.
     double nominalRadius = 0.0;
     double halfSpacing = 0.0; ///< lateral offset of each contact point from the axle centre (m)
-    contact::HertzEllipseShape ellipse;
+    contact::HertzEllipseShape ellipse; ///< equivalent cone only
 };
 
 WheelsetCreepModel makeWheelsetCreepModel(const CreepSettings& settings, double nominalRadius,
