@@ -99,6 +99,24 @@ ContactCurvatures equivalentConeCurvatures(const ContactModelSpec& spec, double 
     return k;
 }
 
+WheelRailPlacement profilePlacement(const ContactModelSpec& spec, double wheelRadius,
+                                    double tapeCircleOffset, double railCentreOffset) {
+    WheelRailPlacement p;
+    p.nominalRollingRadius = wheelRadius;
+    p.tapeCircleOffset = tapeCircleOffset;
+    p.railCentreOffset = railCentreOffset;
+    p.railCant = spec.railCant;
+    return p;
+}
+
+ContactCurvatures centredCurvatures(const ContactModelSpec& spec, double wheelRadius,
+                                    double tapeCircleOffset, double railCentreOffset) {
+    if (spec.geometry == TreadGeometry::EquivalentCone) return equivalentConeCurvatures(spec, wheelRadius);
+    WheelRailPlacement p = profilePlacement(spec, wheelRadius, tapeCircleOffset, railCentreOffset);
+    p.maxDisplacement = p.step; // one displacement is all G needs: a table of three
+    return ContactGeometryTable(*spec.wheelProfile, *spec.railProfile, p).solve(0.0).curvatures;
+}
+
 double contactConstantOf(const ContactModelSpec& spec, double wheelRadius,
                          const ContactCurvatures& centredCurvatures) {
     switch (spec.contactConstant) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "common/toml_input.h"
+#include "contact/contact_geometry.h"
 #include "contact/hertz_ellipse.h"
 #include "contact/kalker_creep.h"
 #include "contact/profile_curve.h"
@@ -72,6 +73,17 @@ ContactModelSpec readTrackContactModel(const std::string& trackFile);
 /// Principal curvatures at the contact of a centred wheelset on the equivalent cone:
 /// wheel cos(atan λ)/r in the rolling plane, a straight generator laterally, the rail crown.
 ContactCurvatures equivalentConeCurvatures(const ContactModelSpec& spec, double rollingRadius);
+
+/// How a wheelset's profiles are placed on the track's rails: tape circles at
+/// ±`tapeCircleOffset` (m) from the wheelset centre, rail head centres at ±`railCentreOffset`
+/// (m) from the track centre, the spec's rail cant. Table range and step: contact_geometry.h.
+WheelRailPlacement profilePlacement(const ContactModelSpec& spec, double wheelRadius,
+                                    double tapeCircleOffset, double railCentreOffset);
+
+/// Principal curvatures at the contact of the centred wheelset, from the spec's geometry:
+/// the equivalent cone, or one contact search on the profiles (geometry = Profiles).
+ContactCurvatures centredCurvatures(const ContactModelSpec& spec, double wheelRadius,
+                                    double tapeCircleOffset, double railCentreOffset);
 
 /// G (m/N^{2/3}) of a wheel of rolling radius `wheelRadius` (m): Zhai's fit for the chosen
 /// tread, or the Hertz ellipse of `centredCurvatures` with the spec's steel.

@@ -29,11 +29,10 @@ profileTableFor(const contact::ContactModelSpec& spec, double railLateralPositio
     const std::array<double, 2> key{ws.wheelRadius, ws.contactHalfSpacing};
     for (const auto& m : made)
         if (m.first == key) return m.second;
-    contact::WheelRailPlacement p;
-    p.nominalRollingRadius = ws.wheelRadius;
-    p.tapeCircleOffset = ws.contactHalfSpacing;
-    p.railCentreOffset = railLateralPosition; // the track description's rail centre lines
-    p.railCant = spec.railCant;
+    // The wheels' tape circles at the contact stations, the rails at the track
+    // description's rail centre lines.
+    const contact::WheelRailPlacement p =
+        contact::profilePlacement(spec, ws.wheelRadius, ws.contactHalfSpacing, railLateralPosition);
     auto table = std::make_shared<const contact::ContactGeometryTable>(*spec.wheelProfile,
                                                                         *spec.railProfile, p);
     // Hertz needs a convex relative curvature at every contact the wheelset may reach; a
@@ -127,7 +126,7 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
         // tread, docs/reference/contact-tables.md §1.2); a Hertz ellipse takes the curvatures
         // of the centred wheelset.
         const contact::ContactCurvatures centred =
-            profiles ? wsSettings.profiles->left(0.0).curvatures
+            profiles ? wsSettings.profiles->solve(0.0).curvatures
                      : contact::equivalentConeCurvatures(cs, ws.wheelRadius);
         const double G = contact::contactConstantOf(cs, ws.wheelRadius, centred);
         for (int side = 0; side < 2; ++side) {

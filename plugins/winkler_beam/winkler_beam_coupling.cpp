@@ -18,8 +18,6 @@ namespace {
 /// (docs/reduction.md), so that both couplings carry the track's inertia over the same band;
 /// the modes above respond quasi-statically.
 constexpr double kDynamicCutoffHz = 300.0;
-/// A wheel out of contact longer than this has left the rail (s); track_subgrade's value.
-constexpr double kMaxLossOfContact = 0.05;
 /// Beyond the end clearance (modal_winkler_beam.h), the beam extends this far past the run (m).
 constexpr double kBeamExtra = 1.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -36,6 +34,7 @@ std::string numberText(double v) {
 
 WinklerTrack readWinklerTrack(const std::string& trackFile, const std::string& cacheDir, ModelStore* store) {
     const track::TrackDescription desc = track::readTrackDescription(trackFile);
+    const contact::ContactModelSpec contactSpec = contact::readTrackContactModel(trackFile);
     const RailSeatStiffness k = loadOrCalcRailSeatStiffness(desc, cacheDir, store);
     WinklerTrack t;
     t.rail = fitWinklerRail(desc, k.stiffness);
@@ -44,6 +43,7 @@ WinklerTrack readWinklerTrack(const std::string& trackFile, const std::string& c
     t.railSeatStiffness = k.stiffness;
     t.railSeatX = k.x;
     t.origin = "rail-seat stiffness " + k.origin;
+    t.contact = contactSpec;
     return t;
 }
 
@@ -101,8 +101,11 @@ void WinklerBeamCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSubs
     }
     std::vector<WheelOnRail> wheels;
     for (const CoupledWheelset& ws : train.wheelsets) {
-        // Zhai's contact constant for a worn (LM-type) freight tread, as track_subgrade.
-        const double G = contact::zhaiContactConstant(ws.wheelRadius, contact::TreadType::Worn);
+        // The [contact] table's source of G, as track_subgrade (default: Zhai, worn tread).
+        const contact::ContactModelSpec& cs = track_.contact;
+        const double G = contact::contactConstantOf(
+            cs, ws.wheelRadius,
+            contact::centredCurvatures(cs, ws.wheelRadius, ws.contactHalfSpacing, track_.railLateralPosition));
         for (int side = 0; side < 2; ++side)
             wheels.push_back({ws.body, ws.contactStation[side], side, G, ws.staticLoad[side]});
     }
@@ -156,10 +159,10 @@ void WinklerBeamCoupling::check(const SimTK::State& state) const {
             lostContactSince_[j] = -1.0;
         } else if (lostContactSince_[j] < 0.0) {
             lostContactSince_[j] = state.getTime();
-        } else if (state.getTime() - lostContactSince_[j] > kMaxLossOfContact) {
+        } else if (state.getTime() - lostContactSince_[j] > track_.contact.maxLossOfContact) {
             std::ostringstream msg;
             msg << "wheel " << j / 2 + 1 << (j % 2 ? " right" : " left") << " lost contact for more than "
-                << kMaxLossOfContact << " s at t = " << state.getTime() << " s, x = " << e.x[j] << " m";
+                << track_.contact.maxLossOfContact << " s ([contact] max_loss_of_contact_time) at t = " << state.getTime() << " s, x = " << e.x[j] << " m";
             throw NumericalError(msg.str());
         }
     }
@@ -241,7 +244,8 @@ CouplingSummary WinklerBeamCoupling::summary() const {
     }
     s.texts = {
         {"creep", "off"},
-        {"contact", "Hertz (Zhai, worn tread) in series with the rail's quasi-static compliance, loss of contact"},
+        {"contact", "Hertz (" + contact::describeContactConstant(track_.contact) +
+                        ") in series with the rail's quasi-static compliance, loss of contact"},
         {"probes", "uz: rail deflection at the probe's x, between the rails by lateral position, at "
                    "every depth (the model has no soil); sigma_zz and az: not modelled (null)"},
     };

@@ -14,6 +14,7 @@
 // z up, z = 0 the undeflected rail top); SI units.
 #pragma once
 
+#include "contact/contact_model_spec.h"
 #include "framework/api/track_coupling.h"
 #include "plugins/winkler_beam/winkler_beam_force.h"
 #include "plugins/winkler_beam/winkler_foundation.h"
@@ -34,6 +35,9 @@ struct WinklerTrack {
     double railSeatStiffness = 0.0;   ///< the FE model's K the foundation was fitted to (N/m)
     double railSeatX = 0.0;           ///< where K was taken (m)
     std::string origin;               ///< how K was obtained this time
+    /// The description's [contact] table: the source of G and the loss-of-contact limit are
+    /// used (this model has no creep and no lateral motion to check).
+    contact::ContactModelSpec contact;
 };
 
 /// Reads the description and fits the rail (K from `store`, the cache or one static solve).
