@@ -48,6 +48,18 @@ std::string numberText(double v) {
     return s.str();
 }
 
+/// The shortest text that reads back as `v` exactly: a default declared as text from the
+/// run loop's own value gives the run loop that very value.
+std::string exactText(double v) {
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::ostringstream s;
+        s.precision(digits);
+        s << v;
+        if (std::stod(s.str()) == v) return s.str();
+    }
+    return numberText(v);
+}
+
 /// sato_A: "continuous" (contact::satoCoefficientContinuousAt for the case's FRA class and
 /// switch wavelength) or a number in [0, 1e-5].
 double satoCoefficient(const std::string& text, int fraClass, double lambdaSwitch) {
@@ -118,6 +130,22 @@ public:
              "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three; auto: "
              "Verlet where it is stable at the step for the track model, else RK3", ""},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)", "Hz"},
+            // Where the run loop places the train (framework/api/case_spec.h RunGeometry); the
+            // defaults are the run loop's own.
+            {"lead_distance", T::Number, exactText(RunGeometry{}.leadDistance), 0, 1000, {},
+             "distance (m) from the front wheelset to the track model at the start, smooth track", "m"},
+            // The irregularity fades in from 0.5 m behind the front wheelset's start to 1 m
+            // before the track model: below 2 m that is a step, not a fade.
+            {"lead_distance_irregular", T::Number, exactText(RunGeometry{}.leadDistanceIrregular), 2,
+             1000, {},
+             "the same with an irregularity: room for it to fade in over lead - 1.5 m before the "
+             "track model", "m"},
+            {"trail_distance", T::Number, exactText(RunGeometry{}.trailDistance), 0, 1000, {},
+             "distance (m) the last wheelset runs past the farthest probe before the run ends", "m"},
+            // Fine against the 0.6 m sleeper bay and the probes' depths; coarser steps can miss
+            // the peak between two positions.
+            {"quasi_static_step", T::Number, exactText(RunGeometry{}.quasiStaticStep), 1e-3, 1, {},
+             "step (m) between train positions of the quasi-static reference", "m"},
         };
     }
 
@@ -202,6 +230,10 @@ public:
                     c.irregularity.satoA = satoA;
                     c.irregularity.seed = static_cast<std::uint64_t>(seed);
                     c.quasiStatic = reference && p.string("static_method") == "quasi-static";
+                    c.geometry.leadDistance = p.number("lead_distance");
+                    c.geometry.leadDistanceIrregular = p.number("lead_distance_irregular");
+                    c.geometry.trailDistance = p.number("trail_distance");
+                    c.geometry.quasiStaticStep = p.number("quasi_static_step");
                     c.tags = {{"reference", reference ? "static" : "dynamic"}};
                     out.push_back(c);
                 }

@@ -122,3 +122,40 @@ TEST(HeavyHaulStudyCases, SatoCoefficientDefaultsToContinuityWithTheFraClass) {
         }
     }
 }
+
+// The run-placement keys reach every case; by default they are the run loop's own values
+// exactly (compared with ==: the defaults are declared from RunGeometry{} itself).
+TEST(HeavyHaulStudyCases, RunPlacementKeysReachTheCasesAndDefaultToTheRunLoops) {
+    const RunGeometry loop;
+    for (const auto& c : casesOf({{"axle_loads", "30"}, {"speeds", "100"}})) {
+        EXPECT_EQ(c.geometry.leadDistance, loop.leadDistance) << c.id;
+        EXPECT_EQ(c.geometry.leadDistanceIrregular, loop.leadDistanceIrregular) << c.id;
+        EXPECT_EQ(c.geometry.trailDistance, loop.trailDistance) << c.id;
+        EXPECT_EQ(c.geometry.quasiStaticStep, loop.quasiStaticStep) << c.id;
+    }
+    const auto set = casesOf({{"axle_loads", "30"}, {"speeds", "100"}, {"lead_distance", "3.5"},
+                              {"lead_distance_irregular", "30"}, {"trail_distance", "8"},
+                              {"quasi_static_step", "0.02"}});
+    for (const auto& c : set) {
+        EXPECT_EQ(c.geometry.leadDistance, 3.5) << c.id;
+        EXPECT_EQ(c.geometry.leadDistanceIrregular, 30.0) << c.id;
+        EXPECT_EQ(c.geometry.trailDistance, 8.0) << c.id;
+        EXPECT_EQ(c.geometry.quasiStaticStep, 0.02) << c.id;
+    }
+}
+
+TEST(HeavyHaulStudyCases, RunPlacementKeysOutOfRangeAreRefusedNamingTheKey) {
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"lead_distance", "-1"}, {"lead_distance_irregular", "1"}, {"trail_distance", "-0.5"},
+        {"quasi_static_step", "0"}, {"quasi_static_step", "2"}};
+    for (const auto& kv : bad) {
+        try {
+            casesOf({{"axle_loads", "30"}, {"speeds", "100"}, kv});
+            FAIL() << kv.first << " = " << kv.second << " was accepted";
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find(kv.first + " = " + kv.second), std::string::npos) << m;
+            EXPECT_NE(m.find("expected a number in"), std::string::npos) << m;
+        }
+    }
+}
