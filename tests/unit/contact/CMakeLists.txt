@@ -32,3 +32,5 @@ if(TARGET trackbed)
 endif()
 trackbed_add_gtest(test_contact_geometry LABEL unit SOURCES test_contact_geometry.cpp
   LIBRARIES trackbed_contact)
+trackbed_add_gtest(test_contact_model_spec LABEL unit SOURCES test_contact_model_spec.cpp
+  LIBRARIES trackbed_contact)

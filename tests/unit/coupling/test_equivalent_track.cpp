@@ -203,9 +203,14 @@ TEST(EquivalentTrack, ItsEquationsHaveItsReceptance) {
     }
 }
 
-TEST(EquivalentTrack, HandOverLengthIsFiveFastenerBays) {
+TEST(EquivalentTrack, HandOverLengthIsFiveFastenerBaysByDefault) {
     EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.6, false, store()).blendLength, 3.0);
     EXPECT_DOUBLE_EQ(prepareCoupledTrack(smallTrack(), 0.55, false, store()).blendLength, 2.75);
+    // [fe_section] handover_bays: 8 bays of 0.6 m; the weight reaches 1 only past 4.8 m.
+    const CoupledTrack eight = prepareCoupledTrack(smallTrack(), 0.6, false, store(), 8);
+    EXPECT_DOUBLE_EQ(eight.blendLength, 4.8);
+    EXPECT_LT(eight.blendWeight(eight.sectionStart + 4.0), 1.0);
+    EXPECT_EQ(eight.blendWeight(eight.sectionStart + 4.9), 1.0);
     CoupledTrack unloaded = prepareCoupledTrack(smallTrack(), 0.6, false, store());
     unloaded.sectionLoaded = false;
     EXPECT_EQ(unloaded.blendWeight(0.5 * (unloaded.sectionStart + unloaded.sectionEnd)), 0.0);

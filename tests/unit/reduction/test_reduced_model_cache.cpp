@@ -7,6 +7,7 @@
 #include "track/model_definition.h"
 #include "track/model_reduction.h"
 #include "small_track_model.h"
+#include "../track/track_text.h"
 
 #include <gtest/gtest.h>
 
@@ -186,6 +187,35 @@ TEST(ReducedModelDefinition, KeyChangesWithEveryPart) {
     ++moreBlocks.krylovBlocks;
     EXPECT_NE(base, reducedModelDefinition(track, probes, moreBlocks).key);
     EXPECT_NE(base, reducedModelDefinition(track, probes, settings, "0000000000000000").key);
+}
+
+// The tables the couplings read from the same file ([contact], [fe_section]) do not define the
+// FE model: whatever their values, or without them, the key (and so the cached model) stays.
+TEST(ReducedModelDefinition, ContactAndSectionTablesKeepTheKey) {
+    using testing::withValue;
+    std::ifstream in(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_NE(text.find("\n[contact]"), std::string::npos);
+    ProbePoint probe;
+    probe.depth = 0.7;
+    probe.x = 6.0;
+    const std::vector<ProbePoint> probes = {probe};
+    auto key = [&](const std::string& t) {
+        return reducedModelDefinition(parseTrackDescription(t, "t.toml"), probes, ReductionSettings{}).key;
+    };
+    const std::string base = key(text);
+    const std::vector<std::string> variants = {
+        withValue(text, "contact", "conicity", "0.2"),
+        withValue(text, "contact", "contact_constant", "\"hertz_ellipse\""),
+        withValue(text, "contact", "creep_min_speed_kmh", "40"),
+        withValue(text, "contact", "derailment_lateral_displacement", "0.02"),
+        withValue(text, "contact", "max_loss_of_contact_time", "0.01"),
+        withValue(text, "fe_section", "handover_bays", "8"),
+        text.substr(0, text.find("\n[contact]") + 1), // neither table
+    };
+    for (size_t i = 0; i < variants.size(); ++i) EXPECT_EQ(key(variants[i]), base) << "variant " << i;
+    // The control: a value of the FE model changes it.
+    EXPECT_NE(key(withValue(text, "rail", "area", "9.0e-3")), base);
 }
 
 } // namespace
