@@ -284,6 +284,47 @@ TEST(InputChecksRun, BadTrackFileExits2AndLeavesTheOutputFolderAsItWas) {
     EXPECT_EQ(readText(dir + "/old/summary.json"), "{}\n");
 }
 
+// The [contact] and [fe_section] tables are read when the track model is prepared, before it
+// is built: a bad value exits 2 with its message, writes no output folder and builds no model
+// (the fresh cache folder stays without a model file).
+TEST(InputChecksRun, BadContactOrSectionKeyExits2BeforeAnyModelIsBuilt) {
+    const std::string dir = scratchDir("run_bad_contact");
+    const std::string small = readText(std::string(TRACKBED_SOURCE_DIR) + "/tests/data/small-track.toml");
+    struct Row {
+        std::string tag, text;
+        std::vector<std::string> fragments;
+    };
+    const std::vector<Row> rows = {
+        {"conicity", withValue(small, "contact", "conicity", "5"), {"contact.conicity = 5", "[0, 0.5]"}},
+        {"creep_speed", withValue(small, "contact", "creep_min_speed_kmh", "-20"),
+         {"contact.creep_min_speed_kmh = -20", "[0, 500]"}},
+        {"derailment", withValue(small, "contact", "derailment_lateral_displacement", "30"),
+         {"contact.derailment_lateral_displacement = 30", "(0, 0.1]"}},
+        {"source", withValue(small, "contact", "contact_constant", "\"zhai\""),
+         {"contact.contact_constant = \"zhai\"", "one of"}},
+        {"profile", withValue(small, "contact", "geometry", "\"profiles\"\nwheel_profile = \"none.csv\""),
+         {"contact.conicity", "with geometry = \"profiles\""}},
+        {"handover", withValue(small, "fe_section", "handover_bays", "11"),
+         {"fe_section.handover_bays = 11", "at most 10 bays"}},
+    };
+    for (const Row& r : rows) {
+        const std::string track = dir + "/" + r.tag + ".toml";
+        writeText(track, r.text);
+        const std::string out = dir + "/" + r.tag + "-out", cache = dir + "/" + r.tag + "-cache";
+        const Outcome o = runTrackbed("run heavy-haul-study --quiet --set cars=1 --set axle_loads=30 "
+                                      "--set speeds=50 --set track='" + track + "' --out '" + out +
+                                          "' --cache '" + cache + "'",
+                                      dir + "/" + r.tag + "-err.txt");
+        EXPECT_EQ(o.exitCode, 2) << r.tag << ": " << o.err;
+        EXPECT_NE(o.err.find(track + ":"), std::string::npos) << r.tag << ": " << o.err;
+        for (const auto& f : r.fragments)
+            EXPECT_NE(o.err.find(f), std::string::npos) << r.tag << ": '" << f << "' not in: " << o.err;
+        EXPECT_FALSE(std::filesystem::exists(out)) << r.tag << ": output folder created";
+        for (const auto& e : listTree(cache))
+            EXPECT_EQ(e.find(".bin"), std::string::npos) << r.tag << ": a model was built: " << e;
+    }
+}
+
 // The same case twice in one sweep would have two workers write one folder.
 TEST(InputChecksRun, RepeatedSweepValuesAreRefused) {
     const std::string dir = scratchDir("run_repeated");

@@ -23,3 +23,6 @@ trackbed_add_coupled_validation(validation_integrator_accuracy test_integrator_a
 # runs, ~2 min once the default model is cached).
 trackbed_add_coupled_validation(validation_off_section_track test_off_section_track.cpp "validation;study" 3600)
 target_sources(validation_off_section_track PRIVATE wheel_load_bands.cpp)
+# The [contact], [fe_section] and run-placement keys reach a coupled run (small track, one
+# car: six short runs, about a minute).
+trackbed_add_coupled_validation(validation_contact_inputs_run test_contact_inputs_run.cpp validation 1800)
