@@ -51,6 +51,11 @@ trackbed_add_fuzzer(fuzz_irregularity_spec
           ${P}/contact/irregularity_spectra.cpp ${P}/contact/fft.cpp)
 trackbed_add_fuzzer(fuzz_profile_csv
   SOURCES fuzz_profile_csv.cpp ${P}/contact/profile_curve.cpp)
+trackbed_add_fuzzer(fuzz_contact_model_spec
+  SOURCES fuzz_contact_model_spec.cpp ${P}/contact/contact_model_spec.cpp
+          ${P}/contact/profile_curve.cpp ${P}/contact/contact_geometry.cpp
+          ${P}/contact/hertz_ellipse.cpp ${P}/contact/elliptic_integrals.cpp
+          ${P}/contact/hertz_contact.cpp)
 trackbed_add_fuzzer(fuzz_parameter_set
   SOURCES fuzz_parameter_set.cpp ${P}/framework/run/parameters.cpp)
 trackbed_add_fuzzer(fuzz_reduced_model_cache

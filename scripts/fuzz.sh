@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$here/build-fuzz}
 seconds=${1:-600}
 [ $# -gt 0 ] && shift
-targets=${*:-"fuzz_track_description fuzz_vehicle_urdf fuzz_irregularity_spec fuzz_profile_csv fuzz_parameter_set fuzz_reduced_model_cache"}
+targets=${*:-"fuzz_track_description fuzz_vehicle_urdf fuzz_irregularity_spec fuzz_profile_csv fuzz_contact_model_spec fuzz_parameter_set fuzz_reduced_model_cache"}
 
 # shellcheck disable=SC2086
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
