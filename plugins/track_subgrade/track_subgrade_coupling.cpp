@@ -105,14 +105,8 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
     std::vector<WheelContact> wheels;
     std::vector<WheelsetCreepModel> creep;
     const contact::ContactModelSpec& cs = contact_;
-    CreepSettings creepSettings;
+    CreepSettings creepSettings(cs);
     creepSettings.enabled = train.speed >= cs.creepMinSpeed;
-    creepSettings.conicity = cs.conicity;
-    creepSettings.railCrownRadius = cs.railCrownRadius;
-    creepSettings.shearModulus = cs.shearModulus;
-    creepSettings.poissonRatio = cs.creepPoissonRatio;
-    creepSettings.steel = cs.steel();
-    creepSettings.saturation = cs.saturation;
     creepOn_ = creepSettings.enabled;
     const bool profiles = cs.geometry == contact::TreadGeometry::Profiles;
     std::vector<std::pair<std::array<double, 2>, std::shared_ptr<const contact::ContactGeometryTable>>> tables;

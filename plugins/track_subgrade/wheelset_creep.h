@@ -17,6 +17,7 @@
 #pragma once
 
 #include "contact/contact_geometry.h"
+#include "contact/contact_model_spec.h"
 #include "contact/hertz_ellipse.h"
 #include "contact/kalker_creep.h"
 
@@ -26,17 +27,27 @@
 
 namespace trackbed::track_subgrade {
 
+/// The creep part of a [contact] table (contact_model_spec.h). Default-constructed: that
+/// table's defaults (an equivalent 1:20 cone on an R300 crown, G = 8.24e10 Pa, ν = 0.25).
 struct CreepSettings {
     bool enabled = true;
-    double conicity = 0.05;        ///< 1:20 tread (TB/T 449 conical profile)
-    double railCrownRadius = 0.30; ///< m: 60/75 kg/m rail head (docs/reference/contact-tables.md §1.4)
-    double shearModulus = 8.24e10; ///< Pa: E = 2.06e11, ν = 0.25 (docs/reference/contact-tables.md §3.5)
-    double poissonRatio = 0.25;    ///< Kalker's table column used
+    double conicity = 0.0;        ///< equivalent conicity λ
+    double railCrownRadius = 0.0; ///< m
+    double shearModulus = 0.0;    ///< Pa, Kalker's G
+    double poissonRatio = 0.0;    ///< Kalker's table column used
     contact::ElasticMaterial steel; ///< wheel and rail, for the Hertz ellipse
     contact::CreepSaturation saturation; ///< off by default
     /// The wheelset's contact geometry from profiles (built for its radius and contact
     /// spacing); null: the equivalent cone above.
     std::shared_ptr<const contact::ContactGeometryTable> profiles;
+
+    CreepSettings() : CreepSettings(contact::ContactModelSpec{}) {}
+    /// From a spec: everything but `enabled` (the caller compares the speed) and `profiles`
+    /// (built per wheelset).
+    explicit CreepSettings(const contact::ContactModelSpec& spec)
+        : conicity(spec.conicity), railCrownRadius(spec.railCrownRadius),
+          shearModulus(spec.shearModulus), poissonRatio(spec.creepPoissonRatio),
+          steel(spec.steel()), saturation(spec.saturation) {}
 };
 
 /// Precomputed per wheelset: the unit-load ellipse of its wheels.

@@ -129,7 +129,7 @@ TEST(ContactInputsRun, ChangedKeysShowInTheSummaryAndKeepTheModelHash) {
 // derailment_lateral_displacement and max_loss_of_contact_time are what check() stops at.
 TEST(ContactInputsRun, SafetyLimitsStopTheRunWhereTheyAreSet) {
     const std::string dir = workDir("contact_limits", true);
-    // The smooth-track wheelsets move laterally by about a micrometre in the first 0.05 s:
+    // On the class-6 track the wheelsets move laterally by about a micrometre within 0.05 s:
     // a 1 µm limit stops the dynamic case, naming the key and the limit.
     std::vector<std::string> sets = kCases;
     sets.push_back("track=" + writeTrack(dir, "derail.toml",
