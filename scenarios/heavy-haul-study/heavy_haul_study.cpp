@@ -48,10 +48,11 @@ std::string numberText(double v) {
     return s.str();
 }
 
-/// The shortest text that reads back as `v` exactly: a default declared as text from the
-/// run loop's own value gives the run loop that very value.
+/// Text that reads back as `v` exactly, with the fewest digits from six up (six: "20", not
+/// "2e+01"): a default declared as text from the run loop's own value gives the run loop that
+/// very value.
 std::string exactText(double v) {
-    for (int digits = 1; digits <= 17; ++digits) {
+    for (int digits = 6; digits <= 17; ++digits) {
         std::ostringstream s;
         s.precision(digits);
         s << v;
