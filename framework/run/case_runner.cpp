@@ -445,14 +445,8 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     j["track_model_hash"] = trackModelHash;
     j["cars"] = spec.cars;
     j["speed_kmh"] = spec.speedKmh;
-    const auto& irr = spec.irregularity;
-    j["irregularity"] = irr.enabled
-                            ? nlohmann::json{{"fra_class", irr.fraClass}, {"sato_A", irr.satoA},
-                                             {"lambda_min_m", irr.lambdaMin},
-                                             {"lambda_max_m", irr.lambdaMax},
-                                             {"lambda_switch_m", irr.lambdaSwitch},
-                                             {"seed", irr.seed}}
-                            : nlohmann::json("none");
+    j["irregularity"] = spec.irregularity.enabled ? irregularityParametersJson(spec.irregularity)
+                                                  : nlohmann::json("none");
     nlohmann::json probes = nlohmann::json::array();
     for (const auto& p : spec.probes) probes.push_back({p.depth, p.lateral, p.x, p.label});
     j["probes"] = probes;

@@ -21,16 +21,8 @@ namespace {
 std::string lowPassKey(double cutoffHz) { return "max_az_" + formatValue(cutoffHz) + "Hz_m_s2"; }
 
 nlohmann::json irregularityJson(const IrregularitySettings& irr) {
-    nlohmann::json j;
+    nlohmann::json j = irr.enabled ? irregularityParametersJson(irr) : nlohmann::json::object();
     j["enabled"] = irr.enabled;
-    if (irr.enabled) {
-        j["fra_class"] = irr.fraClass;
-        j["sato_A"] = irr.satoA;
-        j["lambda_min_m"] = irr.lambdaMin;
-        j["lambda_max_m"] = irr.lambdaMax;
-        j["lambda_switch_m"] = irr.lambdaSwitch;
-        j["seed"] = irr.seed;
-    }
     return j;
 }
 
@@ -75,7 +67,110 @@ struct Reader {
     }
 };
 
+// The steps of caseSummaryFromJson, in the order of the file's sections.
+
+void readCaseIdentity(const Reader& r, const nlohmann::json& j, CaseSummary& s) {
+    s.id = r.text(j, "id");
+    s.coupling = j.value("coupling", "");
+    s.axleLoadT = r.number(j, "axle_load_t");
+    s.speedKmh = r.number(j, "speed_kmh");
+    s.cars = static_cast<int>(r.number(j, "cars"));
+    s.vehicle = r.text(j, "vehicle");
+    s.consist = j.value("consist", "");
+    s.track = r.text(j, "track");
+    s.method = r.text(j, "method");
+    s.trackDamping = r.text(j, "track_damping");
+}
+
+IrregularitySettings readIrregularity(const Reader& r, const nlohmann::json& irr) {
+    IrregularitySettings out;
+    out.enabled = r.at(irr, "enabled").get<bool>();
+    if (out.enabled) {
+        out.fraClass = static_cast<int>(r.number(irr, "fra_class"));
+        out.satoA = r.number(irr, "sato_A");
+        out.lambdaMin = r.number(irr, "lambda_min_m");
+        out.lambdaMax = r.number(irr, "lambda_max_m");
+        out.lambdaSwitch = r.number(irr, "lambda_switch_m");
+        out.seed = r.at(irr, "seed").get<std::uint64_t>();
+    }
+    return out;
+}
+
+/// The low-passed acceleration maxima of a probe: every key lowPassKey() writes.
+std::vector<std::pair<double, double>> readLowPassMaxima(const nlohmann::json& p) {
+    std::vector<std::pair<double, double>> maxima;
+    const std::string prefix = "max_az_", suffix = "Hz_m_s2";
+    for (auto it = p.begin(); it != p.end(); ++it) {
+        const std::string& k = it.key();
+        if (k.size() > prefix.size() + suffix.size() && k.compare(0, prefix.size(), prefix) == 0 &&
+            k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0) {
+            const double cutoff =
+                std::stod(k.substr(prefix.size(), k.size() - prefix.size() - suffix.size()));
+            maxima.emplace_back(cutoff, it.value().is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                                             : it.value().get<double>());
+        }
+    }
+    // JSON objects are read back in key order; the run loop writes the highest cut-off first.
+    std::sort(maxima.begin(), maxima.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    return maxima;
+}
+
+ProbeResult readProbe(const Reader& r, const nlohmann::json& p) {
+    ProbeResult pr;
+    pr.probe.depth = r.number(p, "depth_m");
+    pr.probe.lateral = r.number(p, "lateral_m");
+    pr.probe.x = r.number(p, "x_m");
+    pr.probe.label = r.text(p, "label");
+    pr.maxSigmaZZ = r.maximum(p, "max_sigma_zz_kPa") * 1e3;
+    pr.timeOfMaxSigmaZZ = r.number(p, "time_of_max_sigma_s");
+    pr.maxAz = r.maximum(p, "max_az_m_s2");
+    pr.timeOfMaxAz = r.number(p, "time_of_max_az_s");
+    pr.maxSettlement = r.maximum(p, "max_settlement_mm") / 1e3;
+    pr.resolvedBandHz = p.value("resolved_band_Hz", 0.0);
+    if (p.contains("max_az_resolved_m_s2")) pr.maxAzResolved = r.maximum(p, "max_az_resolved_m_s2");
+    pr.maxAzLowPass = readLowPassMaxima(p);
+    return pr;
+}
+
+void readTrackModel(const nlohmann::json& model, CaseSummary& s) {
+    for (auto it = model.begin(); it != model.end(); ++it) {
+        if (it.key() == "method") s.trackModelMethod = it.value().get<std::string>();
+        else if (it.value().is_number()) s.trackModelNumbers.emplace_back(it.key(), it.value().get<double>());
+        else if (it.value().is_string()) s.trackModelTexts.emplace_back(it.key(), it.value().get<std::string>());
+    }
+}
+
+/// Where the train started, how long and in what steps it ran, and what that cost.
+void readRunFigures(const Reader& r, const nlohmann::json& j, CaseSummary& s) {
+    s.frontAxleX0 = r.number(j, "front_axle_x0_m");
+    s.simulatedTime = r.number(j, "simulated_time_s");
+    s.steps = static_cast<long>(r.number(j, "steps"));
+    s.timeStep = j.value("time_step_s", 0.0);
+    s.timeStepRequested = j.value("time_step_requested_s", 0.0);
+    s.timing.wall = j.value("wall_time_s", 0.0);
+    if (j.contains("timing")) {
+        const auto& t = j["timing"];
+        s.timing.vehicle = t.value("vehicle_s", 0.0);
+        s.timing.track = t.value("track_s", 0.0);
+        s.timing.contact = t.value("contact_s", 0.0);
+        s.timing.probes = t.value("probes_s", 0.0);
+        s.timing.output = t.value("output_s", 0.0);
+        s.timing.forceEvaluations = t.value("force_evaluations", 0L);
+    }
+}
+
 } // namespace
+
+nlohmann::json irregularityParametersJson(const IrregularitySettings& irr) {
+    nlohmann::json j;
+    j["fra_class"] = irr.fraClass;
+    j["sato_A"] = irr.satoA;
+    j["lambda_min_m"] = irr.lambdaMin;
+    j["lambda_max_m"] = irr.lambdaMax;
+    j["lambda_switch_m"] = irr.lambdaSwitch;
+    j["seed"] = irr.seed;
+    return j;
+}
 
 nlohmann::json caseSummaryToJson(const CaseSummary& s) {
     nlohmann::json j;
@@ -126,81 +221,15 @@ CaseSummary caseSummaryFromJson(const std::string& text, const std::string& sour
     if (j.is_discarded() || !j.is_object()) throw std::runtime_error(source + ": not a JSON object");
     const Reader r{source};
     CaseSummary s;
-    s.id = r.text(j, "id");
-    s.coupling = j.value("coupling", "");
-    s.axleLoadT = r.number(j, "axle_load_t");
-    s.speedKmh = r.number(j, "speed_kmh");
-    s.cars = static_cast<int>(r.number(j, "cars"));
-    s.vehicle = r.text(j, "vehicle");
-    s.consist = j.value("consist", "");
-    s.track = r.text(j, "track");
-    s.method = r.text(j, "method");
-    s.trackDamping = r.text(j, "track_damping");
-    const auto& irr = r.at(j, "irregularity");
-    s.irregularity.enabled = r.at(irr, "enabled").get<bool>();
-    if (s.irregularity.enabled) {
-        s.irregularity.fraClass = static_cast<int>(r.number(irr, "fra_class"));
-        s.irregularity.satoA = r.number(irr, "sato_A");
-        s.irregularity.lambdaMin = r.number(irr, "lambda_min_m");
-        s.irregularity.lambdaMax = r.number(irr, "lambda_max_m");
-        s.irregularity.lambdaSwitch = r.number(irr, "lambda_switch_m");
-        s.irregularity.seed = r.at(irr, "seed").get<std::uint64_t>();
-    }
+    readCaseIdentity(r, j, s);
+    s.irregularity = readIrregularity(r, r.at(j, "irregularity"));
     if (j.contains("tags"))
         for (auto it = j["tags"].begin(); it != j["tags"].end(); ++it)
             s.tags.emplace_back(it.key(), it.value().get<std::string>());
-    for (const auto& p : r.at(j, "probes")) {
-        ProbeResult pr;
-        pr.probe.depth = r.number(p, "depth_m");
-        pr.probe.lateral = r.number(p, "lateral_m");
-        pr.probe.x = r.number(p, "x_m");
-        pr.probe.label = r.text(p, "label");
-        pr.maxSigmaZZ = r.maximum(p, "max_sigma_zz_kPa") * 1e3;
-        pr.timeOfMaxSigmaZZ = r.number(p, "time_of_max_sigma_s");
-        pr.maxAz = r.maximum(p, "max_az_m_s2");
-        pr.timeOfMaxAz = r.number(p, "time_of_max_az_s");
-        pr.maxSettlement = r.maximum(p, "max_settlement_mm") / 1e3;
-        pr.resolvedBandHz = p.value("resolved_band_Hz", 0.0);
-        if (p.contains("max_az_resolved_m_s2")) pr.maxAzResolved = r.maximum(p, "max_az_resolved_m_s2");
-        const std::string prefix = "max_az_", suffix = "Hz_m_s2";
-        for (auto it = p.begin(); it != p.end(); ++it) {
-            const std::string& k = it.key();
-            if (k.size() > prefix.size() + suffix.size() && k.compare(0, prefix.size(), prefix) == 0 &&
-                k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0) {
-                const double cutoff =
-                    std::stod(k.substr(prefix.size(), k.size() - prefix.size() - suffix.size()));
-                pr.maxAzLowPass.emplace_back(cutoff, it.value().is_null()
-                                                         ? std::numeric_limits<double>::quiet_NaN()
-                                                         : it.value().get<double>());
-            }
-        }
-        // JSON objects are read back in key order; the run loop writes the highest cut-off first.
-        std::sort(pr.maxAzLowPass.begin(), pr.maxAzLowPass.end(),
-                  [](const auto& a, const auto& b) { return a.first > b.first; });
-        s.probes.push_back(pr);
-    }
-    const auto& model = r.at(j, "track_model");
-    for (auto it = model.begin(); it != model.end(); ++it) {
-        if (it.key() == "method") s.trackModelMethod = it.value().get<std::string>();
-        else if (it.value().is_number()) s.trackModelNumbers.emplace_back(it.key(), it.value().get<double>());
-        else if (it.value().is_string()) s.trackModelTexts.emplace_back(it.key(), it.value().get<std::string>());
-    }
+    for (const auto& p : r.at(j, "probes")) s.probes.push_back(readProbe(r, p));
+    readTrackModel(r.at(j, "track_model"), s);
     s.trackModelHash = r.text(j, "track_model_hash");
-    s.frontAxleX0 = r.number(j, "front_axle_x0_m");
-    s.simulatedTime = r.number(j, "simulated_time_s");
-    s.steps = static_cast<long>(r.number(j, "steps"));
-    s.timeStep = j.value("time_step_s", 0.0);
-    s.timeStepRequested = j.value("time_step_requested_s", 0.0);
-    s.timing.wall = j.value("wall_time_s", 0.0);
-    if (j.contains("timing")) {
-        const auto& t = j["timing"];
-        s.timing.vehicle = t.value("vehicle_s", 0.0);
-        s.timing.track = t.value("track_s", 0.0);
-        s.timing.contact = t.value("contact_s", 0.0);
-        s.timing.probes = t.value("probes_s", 0.0);
-        s.timing.output = t.value("output_s", 0.0);
-        s.timing.forceEvaluations = t.value("force_evaluations", 0L);
-    }
+    readRunFigures(r, j, s);
     s.version = r.text(j, "version");
     s.inputsJson = r.at(j, "inputs").dump();
     return s;
