@@ -67,30 +67,34 @@ std::string formatDuration(double seconds) {
 
 namespace {
 
-} // namespace
-
-int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
-             Registry& registry) {
-    std::vector<CaseSpec> cases = scenario.cases(params);
+/// A case may name its files by name ("wagon-25t") or path (framework/api/data_files.h):
+/// from here on each is a path.
+void resolveDataFiles(std::vector<CaseSpec>& cases) {
     for (auto& c : cases) {
-        // A case may name its files by name ("wagon-25t") or path (framework/api/data_files.h).
         if (c.consistFile.empty())
             c.vehicleFile = requireDataFile(DataKind::Vehicle, c.vehicleFile, "case " + c.id, "vehicle");
         else
             c.consistFile = requireDataFile(DataKind::Consist, c.consistFile, "case " + c.id, "consist");
         c.trackFile = requireDataFile(DataKind::Track, c.trackFile, "case " + c.id, "track");
     }
-    // Every case needs its own folder: two cases with one id would write into one.
+}
+
+/// Every case needs its own folder: two cases with one id would write into one.
+void requireDistinctIds(const std::vector<CaseSpec>& cases, const std::string& scenarioName) {
     std::set<std::string> ids;
     for (const auto& c : cases) {
         if (!ids.insert(c.id).second) {
-            throw InputError(InputLocation{"scenario " + options.scenarioName, 0, "case id"},
+            throw InputError(InputLocation{"scenario " + scenarioName, 0, "case id"},
                              "\"" + c.id + "\" (twice)",
                              "distinct cases (is a sweep value repeated?)");
         }
     }
-    // Bad input stops the sweep before anything is written: read every distinct vehicle
-    // description now (the track files are read when their models are prepared, below).
+}
+
+/// Bad input stops the sweep before anything is written: every coupling named and every
+/// distinct vehicle description is checked now (the track files are read when their models
+/// are prepared, prepareTrackModels).
+void checkCouplingsAndVehicles(const std::vector<CaseSpec>& cases, Registry& registry) {
     std::set<std::string> vehicles;
     for (const auto& c : cases) {
         if (c.coupling.empty() || !registry.hasTrackCoupling(c.coupling))
@@ -101,21 +105,25 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
             vehicles::loadVehicle(c.vehicleFile);
         }
     }
+}
 
-    // Build (or load) each distinct track model once, serially, so parallel cases only read
-    // the cache. Every case's model is prepared, finished or not: its hash is one of the
-    // inputs that tell whether a finished case can be reused.
-    // The host owns the models the cases share (framework/api/model_store.h).
-    ProcessModelStore ownStore;
-    RunSettings run = options.run;
-    if (run.models == nullptr) run.models = &ownStore;
-    auto modelKey = [](const CaseSpec& c) {
-        std::ostringstream key;
-        key << c.coupling << '|' << c.trackFile;
-        for (const auto& p : c.probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
-        return key.str();
-    };
-    std::map<std::string, std::string> modelHash; // key → hash ("" if it could not be prepared)
+/// Cases with one key share one track model.
+std::string modelKey(const CaseSpec& c) {
+    std::ostringstream key;
+    key << c.coupling << '|' << c.trackFile;
+    for (const auto& p : c.probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
+    return key.str();
+}
+
+/// modelKey → the model's hash ("" if it could not be prepared).
+using ModelHashes = std::map<std::string, std::string>;
+
+/// Builds (or loads) each distinct track model once, serially, so parallel cases only read
+/// the cache. Every case's model is prepared, finished or not: its hash is one of the inputs
+/// that tell whether a finished case can be reused.
+ModelHashes prepareTrackModels(const std::vector<CaseSpec>& cases, const RunSettings& run,
+                               Registry& registry, bool quiet) {
+    ModelHashes modelHash;
     for (const auto& c : cases) {
         const std::string key = modelKey(c);
         if (modelHash.count(key)) continue;
@@ -126,21 +134,26 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
             setup.cacheDir = run.cacheDir;
             setup.models = run.models;
             setup.probes = c.probes;
-            if (!options.quiet)
+            if (!quiet)
                 std::fprintf(stderr, "preparing track model for %s (%s)\n", c.trackFile.c_str(),
                              c.coupling.c_str());
             auto coupling = registry.makeTrackCoupling(c.coupling);
             modelHash[key] = coupling->prepare(setup).modelHash;
             const std::string origin = coupling->summary().origin;
-            if (!options.quiet && !origin.empty()) std::fprintf(stderr, "track model: %s\n", origin.c_str());
+            if (!quiet && !origin.empty()) std::fprintf(stderr, "track model: %s\n", origin.c_str());
         } catch (const InputError&) {
             throw; // bad input stops the sweep before any case runs (exit 2)
         } catch (const std::exception&) {
             // A numerical fault: each case reports it with its own context.
         }
     }
+    return modelHash;
+}
 
-    std::vector<CaseResult> results(cases.size());
+/// Fills `results` with the cases that finished earlier with the same inputs and returns the
+/// indices of the others, the cases to run.
+std::vector<size_t> reuseFinishedCases(const std::vector<CaseSpec>& cases, ModelHashes& modelHash,
+                                       const SweepOptions& options, std::vector<CaseResult>& results) {
     std::vector<size_t> todo;
     for (size_t i = 0; i < cases.size(); ++i) {
         std::string changed;
@@ -167,58 +180,85 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
         }
         todo.push_back(i);
     }
-    if (!options.quiet) {
-        std::fprintf(stderr, "%zu cases, %zu finished earlier, %zu to run\n", cases.size(),
-                     cases.size() - todo.size(), todo.size());
-    }
+    return todo;
+}
 
-    // Only now, with every input read, does the output folder appear; stale partial case
-    // folders of an interrupted run are removed.
-    fs::create_directories(options.run.outDir);
+/// Only once every input is read does the output folder appear; stale partial case folders
+/// of an interrupted run are removed.
+void prepareOutputFolder(const std::string& outDir) {
+    fs::create_directories(outDir);
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(options.run.outDir, ec)) {
+    for (const auto& entry : fs::directory_iterator(outDir, ec)) {
         const std::string name = entry.path().filename().string();
         if (name.size() > 8 && name.substr(name.size() - 8) == ".partial") fs::remove_all(entry.path(), ec);
     }
+}
 
+/// What the workers share to print progress: how many cases are done, since when, one
+/// printer at a time.
+struct SweepProgress {
+    size_t toRun = 0;
+    bool quiet = false;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::atomic<int> done{0};
+    std::mutex printMutex;
+};
+
+/// The progress of the k-th case to run: a line at most every 5 s and at the end, with the
+/// ETA of the case and of the sweep.
+struct CaseProgress {
+    SweepProgress& sweep;
+    size_t k;
+    const std::string& id;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point lastPrint = start;
+
+    void report(double fraction, double simTime) {
+        if (sweep.quiet) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (fraction < 1.0 && now - lastPrint < std::chrono::seconds(5)) return;
+        lastPrint = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double caseEta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+        const double sweepElapsed = std::chrono::duration<double>(now - sweep.start).count();
+        const double finished = sweep.done.load() + fraction;
+        const double sweepEta =
+            finished > 0 ? sweepElapsed * (sweep.toRun - finished) / finished / 1.0 : 0;
+        std::lock_guard<std::mutex> lock(sweep.printMutex);
+        std::fprintf(stderr, "[%zu/%zu] %s: %3.0f%%  t = %.2f s  ETA case %s, sweep %s\n", k + 1,
+                     sweep.toRun, id.c_str(), 100 * fraction, simTime,
+                     formatDuration(caseEta).c_str(), formatDuration(sweepEta).c_str());
+    }
+};
+
+/// Runs the cases `todo` lists, `jobs` at a time (0: all cores), into `results`.
+void runCasesInParallel(const std::vector<CaseSpec>& cases, const std::vector<size_t>& todo,
+                        const RunSettings& run, Registry& registry, const SweepOptions& options,
+                        std::vector<CaseResult>& results) {
     int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<size_t>(1, todo.size()))));
     std::atomic<size_t> next{0};
-    std::atomic<int> done{0};
-    std::mutex printMutex;
-    const auto sweepStart = std::chrono::steady_clock::now();
+    SweepProgress sweep;
+    sweep.toRun = todo.size();
+    sweep.quiet = options.quiet;
     auto worker = [&] {
         for (;;) {
             const size_t k = next.fetch_add(1);
             if (k >= todo.size()) return;
             const size_t i = todo[k];
-            const auto caseStart = std::chrono::steady_clock::now();
-            auto lastPrint = caseStart;
-            ProgressCallback progress = [&](double fraction, double simTime) {
-                if (options.quiet) return;
-                const auto now = std::chrono::steady_clock::now();
-                if (fraction < 1.0 && now - lastPrint < std::chrono::seconds(5)) return;
-                lastPrint = now;
-                const double elapsed = std::chrono::duration<double>(now - caseStart).count();
-                const double caseEta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-                const double sweepElapsed = std::chrono::duration<double>(now - sweepStart).count();
-                const double finished = done.load() + fraction;
-                const double sweepEta =
-                    finished > 0 ? sweepElapsed * (todo.size() - finished) / finished / 1.0 : 0;
-                std::lock_guard<std::mutex> lock(printMutex);
-                std::fprintf(stderr, "[%zu/%zu] %s: %3.0f%%  t = %.2f s  ETA case %s, sweep %s\n",
-                             k + 1, todo.size(), cases[i].id.c_str(), 100 * fraction, simTime,
-                             formatDuration(caseEta).c_str(), formatDuration(sweepEta).c_str());
-            };
-            results[i] = runCase(cases[i], run, registry, progress);
-            done.fetch_add(1);
-            std::lock_guard<std::mutex> lock(printMutex);
+            CaseProgress progress{sweep, k, cases[i].id};
+            results[i] = runCase(cases[i], run, registry,
+                                 [&progress](double fraction, double simTime) {
+                                     progress.report(fraction, simTime);
+                                 });
+            sweep.done.fetch_add(1);
+            std::lock_guard<std::mutex> lock(sweep.printMutex);
             if (!results[i].ok) {
                 std::fprintf(stderr, "[%zu/%zu] %s FAILED: %s\n", k + 1, todo.size(),
                              cases[i].id.c_str(), results[i].error.c_str());
             } else if (!options.quiet) {
                 const double wall =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - progress.start).count();
                 std::fprintf(stderr, "[%zu/%zu] %s done in %s\n", k + 1, todo.size(),
                              cases[i].id.c_str(), formatDuration(wall).c_str());
             }
@@ -227,8 +267,12 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
     std::vector<std::thread> threads;
     for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
+}
 
-    // The sweep summary: one entry per case, failed ones with their message.
+/// The sweep summary: one entry per case, failed ones with their message. Returns the
+/// number of failed cases.
+int writeSweepSummary(const ParameterSet& params, const std::vector<CaseResult>& results,
+                      const SweepOptions& options) {
     nlohmann::json summary;
     summary["scenario"] = options.scenarioName;
     summary["version"] = TRACKBED_VERSION;
@@ -255,6 +299,34 @@ int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOp
     }
     summary["cases"] = list;
     writeFileAtomically((fs::path(options.run.outDir) / "summary.json").string(), summary.dump(2) + "\n");
+    return failed;
+}
+
+} // namespace
+
+int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
+             Registry& registry) {
+    std::vector<CaseSpec> cases = scenario.cases(params);
+    resolveDataFiles(cases);
+    requireDistinctIds(cases, options.scenarioName);
+    checkCouplingsAndVehicles(cases, registry);
+
+    // The host owns the models the cases share (framework/api/model_store.h).
+    ProcessModelStore ownStore;
+    RunSettings run = options.run;
+    if (run.models == nullptr) run.models = &ownStore;
+    ModelHashes modelHash = prepareTrackModels(cases, run, registry, options.quiet);
+
+    std::vector<CaseResult> results(cases.size());
+    const std::vector<size_t> todo = reuseFinishedCases(cases, modelHash, options, results);
+    if (!options.quiet) {
+        std::fprintf(stderr, "%zu cases, %zu finished earlier, %zu to run\n", cases.size(),
+                     cases.size() - todo.size(), todo.size());
+    }
+    prepareOutputFolder(options.run.outDir);
+    runCasesInParallel(cases, todo, run, registry, options, results);
+
+    const int failed = writeSweepSummary(params, results, options);
     scenario.report(params, results, options.run.outDir);
     return failed;
 }
