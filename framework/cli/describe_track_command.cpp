@@ -58,15 +58,9 @@ nlohmann::json reducedSizes(const DescribeTrackOptions& o) {
     return out;
 }
 
-void runDescribe(const DescribeTrackOptions& o) {
-    const std::string& file = o.file;
-    const bool json = o.json;
+// Each layer from the top, the foundation last: geometry, material, element count.
+nlohmann::json layersJson(const track::TrackDescription& track, const track::TrackMesh& mesh) {
     using namespace trackbed::track;
-    if (o.reduce) prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
-    const TrackDescription track = readTrackDescription(file);
-    const TrackMesh mesh = buildTrackMesh(track);
-    const DofMap dofs = numberDofs(mesh);
-
     nlohmann::json layers = nlohmann::json::array();
     double zTop = track.ballastTop();
     auto layerJson = [&](const std::string& name, const ElasticMaterial& m, double thickness,
@@ -88,9 +82,17 @@ void runDescribe(const DescribeTrackOptions& o) {
         layerJson(l.name, l.material, l.thickness, l.topWidth, l.bottomWidth(), l.slope);
     layerJson("foundation", track.foundation.material, track.foundation.thickness,
               track.foundation.width, track.foundation.width, 0.0);
+    return layers;
+}
 
-    const size_t beams = 2 * (mesh.rails[0].nodes.size() - 1);
-    nlohmann::json out = {
+/// Two rails, one beam between consecutive rail nodes.
+size_t railBeamCount(const track::TrackMesh& mesh) { return 2 * (mesh.rails[0].nodes.size() - 1); }
+
+// The description as --json prints it; reduced_dof stays null until a reduction is asked for.
+nlohmann::json descriptionJson(const std::string& file, const track::TrackDescription& track,
+                               const track::TrackMesh& mesh, const track::DofMap& dofs) {
+    const size_t beams = railBeamCount(mesh);
+    return {
         {"track", file},
         {"model_length_m", track.modelLength},
         {"sleepers", track.sleeperCount()},
@@ -103,7 +105,7 @@ void runDescribe(const DescribeTrackOptions& o) {
           {"fasteners", mesh.fasteners.size()}}},
         {"dof", dofs.count},
         {"reduced_dof", nullptr},
-        {"layers", layers},
+        {"layers", layersJson(track, mesh)},
         {"mesh_quality",
          {{"min_scaled_jacobian", mesh.minScaledJacobian}, {"max_aspect_ratio", mesh.maxAspectRatio}}},
         {"rayleigh", {{"alpha_per_s", track.damping.alpha}, {"beta_s", track.damping.beta}}},
@@ -111,23 +113,17 @@ void runDescribe(const DescribeTrackOptions& o) {
         {"absorbing_cut_faces", track.boundaries.absorbingCutFaces},
         {"base_nodes_fixed", mesh.baseNodes.size()},
         {"cut_face_nodes", mesh.cutFaceNodes.size()}};
-    if (o.reduce) {
-        if (o.coupling.empty())
-            throw InputError(InputLocation{"command line", 0, "--coupling"}, "(not given)",
-                             "the coupling whose model --reduce builds (trackbed list shows them)");
-        const nlohmann::json r = reducedSizes(o);
-        out["reduced_dof"] = r["reduced_dof"];
-        out["reduced_model"] = r;
-    }
-    if (json) {
-        std::printf("%s\n", out.dump(2).c_str());
-        return;
-    }
+}
+
+// The same as text: a table of the layers, then the mesh, reduction and damping.
+void printDescription(const std::string& file, const track::TrackDescription& track,
+                      const track::TrackMesh& mesh, const track::DofMap& dofs,
+                      const nlohmann::json& out, bool reduced) {
     std::printf("track %s: %.2f m long, %d sleepers\n", file.c_str(), track.modelLength,
                 track.sleeperCount());
     std::printf("%-20s %8s %10s %9s %9s %7s %10s %6s %7s %9s\n", "layer", "top (m)", "thick (m)",
                 "top w (m)", "bot w (m)", "slope", "E (MPa)", "nu", "rho", "elements");
-    for (const auto& l : layers)
+    for (const auto& l : out["layers"])
         std::printf("%-20s %8.2f %10.2f %9.2f %9.2f %7.2f %10.1f %6.2f %7.0f %9zu\n",
                     l["name"].get<std::string>().c_str(), l["top_depth_m"].get<double>(),
                     l["thickness_m"].get<double>(), l["top_width_m"].get<double>(),
@@ -136,8 +132,9 @@ void runDescribe(const DescribeTrackOptions& o) {
                     l["density_kg_m3"].get<double>(), l["elements"].get<size_t>());
     std::printf("nodes %zu, hexahedra %zu (sleepers %zu), rail beams %zu, fasteners %zu\n",
                 mesh.nodes.size(), mesh.hexahedra.size(),
-                out["element_counts"]["sleeper_hexahedra"].get<size_t>(), beams, mesh.fasteners.size());
-    if (o.reduce) {
+                out["element_counts"]["sleeper_hexahedra"].get<size_t>(), railBeamCount(mesh),
+                mesh.fasteners.size());
+    if (reduced) {
         const auto& r = out["reduced_model"];
         std::printf("free DOF %d (base fixed: %zu nodes); reduced DOF %ld (%ld dynamic, up to "
                     "%.0f Hz; %s)\n",
@@ -157,6 +154,25 @@ void runDescribe(const DescribeTrackOptions& o) {
         std::printf("Rayleigh damping alpha %.4g 1/s, beta %.4g s; absorbing cut faces %s\n",
                     track.damping.alpha, track.damping.beta,
                     track.boundaries.absorbingCutFaces ? "on" : "off");
+}
+
+void runDescribe(const DescribeTrackOptions& o) {
+    using namespace trackbed::track;
+    if (o.reduce) prepareWritableFolder("--cache", o.cache, FolderCreation::Later);
+    const TrackDescription track = readTrackDescription(o.file);
+    const TrackMesh mesh = buildTrackMesh(track);
+    const DofMap dofs = numberDofs(mesh);
+    nlohmann::json out = descriptionJson(o.file, track, mesh, dofs);
+    if (o.reduce) {
+        if (o.coupling.empty())
+            throw InputError(InputLocation{"command line", 0, "--coupling"}, "(not given)",
+                             "the coupling whose model --reduce builds (trackbed list shows them)");
+        const nlohmann::json r = reducedSizes(o);
+        out["reduced_dof"] = r["reduced_dof"];
+        out["reduced_model"] = r;
+    }
+    if (o.json) std::printf("%s\n", out.dump(2).c_str());
+    else printDescription(o.file, track, mesh, dofs, out, o.reduce);
 }
 } // namespace
 
