@@ -33,6 +33,80 @@ std::string dlerrorText() {
     return text != nullptr ? text : "unknown dynamic loader error";
 }
 
+void requirePluginFile(const std::string& file) {
+    std::error_code error;
+    if (!fs::exists(file, error)) {
+        throw PluginError(file, "no such file");
+    }
+    if (!fs::is_regular_file(file, error)) {
+        throw PluginError(file, "not a regular file");
+    }
+}
+
+/// Maps the library and asks its entry point for the plugin information.
+const trackbed_plugin_info* openPluginInfo(const std::string& file) {
+    // RTLD_LOCAL: a plugin's symbols do not resolve other plugins' references.
+    // RTLD_NODELETE: the library stays mapped even if someone calls dlclose on it, so code of
+    // objects it made (vtables, factories) is never pulled from under them.
+    dlerror();
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+    if (handle == nullptr) {
+        throw PluginError(file, "cannot be loaded as a shared library: " + dlerrorText());
+    }
+    dlerror();
+    void* symbol = dlsym(handle, TRACKBED_PLUGIN_ENTRY_SYMBOL);
+    if (symbol == nullptr) {
+        throw PluginError(file, std::string("has no entry point '") +
+                                    TRACKBED_PLUGIN_ENTRY_SYMBOL +
+                                    "' (is it a trackbed plugin? use TRACKBED_REGISTER_PLUGIN)");
+    }
+    // POSIX guarantees a data pointer from dlsym converts to a function pointer.
+    auto entry = reinterpret_cast<trackbed_plugin_entry_function>(symbol);
+    const trackbed_plugin_info* info = entry();
+    if (info == nullptr) {
+        throw PluginError(file, "its entry point returned no plugin information");
+    }
+    return info;
+}
+
+/// Refuses a plugin built against another trackbed: entry-point generation, API version, size
+/// of the plugin information and build tag must all be this host's.
+void requireCompatiblePlugin(const std::string& file, const trackbed_plugin_info& info,
+                             const std::string& hostTag) {
+    // abi_generation is the first member in every generation: read it before anything else,
+    // and read nothing else of another generation (its members may lie elsewhere).
+    const std::string rebuild = "; rebuild the plugin against this trackbed (find_package(trackbed) "
+                                "from this trackbed's install prefix, or in its source tree)";
+    if (info.abi_generation != TRACKBED_PLUGIN_ABI_GENERATION) {
+        throw PluginError(file, "plugin entry point of generation " +
+                                    std::to_string(info.abi_generation) +
+                                    " (built against another trackbed), but this trackbed (API "
+                                    "version " TRACKBED_PLUGIN_API_VERSION ") reads generation " +
+                                    std::to_string(TRACKBED_PLUGIN_ABI_GENERATION) + rebuild);
+    }
+    const std::string pluginApi = info.api_version != nullptr ? info.api_version : "(none)";
+    if (pluginApi != TRACKBED_PLUGIN_API_VERSION) {
+        throw PluginError(file, "plugin API version " + pluginApi +
+                                    ", but this trackbed's API version is " +
+                                    TRACKBED_PLUGIN_API_VERSION +
+                                    " (the trackbed version or its framework/api headers "
+                                    "differ from those the plugin was built with)" +
+                                    rebuild);
+    }
+    if (info.info_size != sizeof(trackbed_plugin_info)) {
+        throw PluginError(file, "plugin information of " + std::to_string(info.info_size) +
+                                    " bytes, but this trackbed expects " +
+                                    std::to_string(sizeof(trackbed_plugin_info)) + rebuild);
+    }
+    const std::string pluginTag = info.build_tag != nullptr ? info.build_tag : "(none)";
+    if (pluginTag != hostTag) {
+        throw PluginError(file, "build tag '" + pluginTag + "' differs from this trackbed's '" +
+                                    hostTag +
+                                    "'; rebuild the plugin against this trackbed with the same "
+                                    "compiler, C++ library settings, Simbody and Eigen");
+    }
+}
+
 } // namespace
 
 PluginError::PluginError(const std::string& file, const std::string& problem)
@@ -105,69 +179,9 @@ LoadedPlugin PluginHost::loadLocked(const std::string& file, const std::string& 
             return plugin;
         }
     }
-    std::error_code error;
-    if (!fs::exists(file, error)) {
-        throw PluginError(file, "no such file");
-    }
-    if (!fs::is_regular_file(file, error)) {
-        throw PluginError(file, "not a regular file");
-    }
-
-    // RTLD_LOCAL: a plugin's symbols do not resolve other plugins' references.
-    // RTLD_NODELETE: the library stays mapped even if someone calls dlclose on it, so code of
-    // objects it made (vtables, factories) is never pulled from under them.
-    dlerror();
-    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
-    if (handle == nullptr) {
-        throw PluginError(file, "cannot be loaded as a shared library: " + dlerrorText());
-    }
-    dlerror();
-    void* symbol = dlsym(handle, TRACKBED_PLUGIN_ENTRY_SYMBOL);
-    if (symbol == nullptr) {
-        throw PluginError(file, std::string("has no entry point '") +
-                                    TRACKBED_PLUGIN_ENTRY_SYMBOL +
-                                    "' (is it a trackbed plugin? use TRACKBED_REGISTER_PLUGIN)");
-    }
-    // POSIX guarantees a data pointer from dlsym converts to a function pointer.
-    auto entry = reinterpret_cast<trackbed_plugin_entry_function>(symbol);
-    const trackbed_plugin_info* info = entry();
-    if (info == nullptr) {
-        throw PluginError(file, "its entry point returned no plugin information");
-    }
-
-    // abi_generation is the first member in every generation: read it before anything else,
-    // and read nothing else of another generation (its members may lie elsewhere).
-    const std::string rebuild = "; rebuild the plugin against this trackbed (find_package(trackbed) "
-                                "from this trackbed's install prefix, or in its source tree)";
-    if (info->abi_generation != TRACKBED_PLUGIN_ABI_GENERATION) {
-        throw PluginError(file, "plugin entry point of generation " +
-                                    std::to_string(info->abi_generation) +
-                                    " (built against another trackbed), but this trackbed (API "
-                                    "version " TRACKBED_PLUGIN_API_VERSION ") reads generation " +
-                                    std::to_string(TRACKBED_PLUGIN_ABI_GENERATION) + rebuild);
-    }
-    const std::string pluginApi = info->api_version != nullptr ? info->api_version : "(none)";
-    if (pluginApi != TRACKBED_PLUGIN_API_VERSION) {
-        throw PluginError(file, "plugin API version " + pluginApi +
-                                    ", but this trackbed's API version is " +
-                                    TRACKBED_PLUGIN_API_VERSION +
-                                    " (the trackbed version or its framework/api headers "
-                                    "differ from those the plugin was built with)" +
-                                    rebuild);
-    }
-    if (info->info_size != sizeof(trackbed_plugin_info)) {
-        throw PluginError(file, "plugin information of " + std::to_string(info->info_size) +
-                                    " bytes, but this trackbed expects " +
-                                    std::to_string(sizeof(trackbed_plugin_info)) + rebuild);
-    }
-    const std::string hostTag = hostBuildTag();
-    const std::string pluginTag = info->build_tag != nullptr ? info->build_tag : "(none)";
-    if (pluginTag != hostTag) {
-        throw PluginError(file, "build tag '" + pluginTag + "' differs from this trackbed's '" +
-                                    hostTag +
-                                    "'; rebuild the plugin against this trackbed with the same "
-                                    "compiler, C++ library settings, Simbody and Eigen");
-    }
+    requirePluginFile(file);
+    const trackbed_plugin_info* info = openPluginInfo(file);
+    requireCompatiblePlugin(file, *info, hostBuildTag());
     const std::string name =
         info->name != nullptr && info->name[0] != '\0' ? info->name : fs::path(file).stem().string();
     if (info->register_plugin == nullptr) {
@@ -185,7 +199,8 @@ LoadedPlugin PluginHost::loadLocked(const std::string& file, const std::string& 
                                     (message[0] != '\0' ? message.data() : "no reason given"));
     }
 
-    plugins_.push_back(LoadedPlugin{name, file, origin, pluginApi, pluginTag});
+    // Both texts are non-null here: requireCompatiblePlugin found them equal to the host's.
+    plugins_.push_back(LoadedPlugin{name, file, origin, info->api_version, info->build_tag});
     return plugins_.back();
 }
 
