@@ -78,6 +78,121 @@ double satoCoefficient(const std::string& text, int fraClass, double lambdaSwitc
     return value;
 }
 
+// The steps of HeavyHaulStudy::cases, in order.
+
+/// The values the sweep runs through.
+struct SweepValues {
+    std::vector<double> loads;  ///< axle loads (t)
+    std::vector<double> speeds; ///< km/h, as given (the reference speed may be among them)
+    std::vector<double> seeds;  ///< whole numbers
+};
+
+SweepValues readSweepValues(const ParameterSet& p) {
+    SweepValues sweep;
+    sweep.loads = p.numbers("axle_loads");
+    sweep.speeds = p.numbers("speeds");
+    if (p.string("preset") == "quick") {
+        sweep.loads = {30};
+        sweep.speeds = {5, 60, 100};
+    }
+    sweep.seeds = p.numbers("seeds");
+    requireDistinct(sweep.loads, "axle_loads");
+    requireDistinct(sweep.speeds, "speeds");
+    requireDistinct(sweep.seeds, "seeds");
+    for (double s : sweep.seeds)
+        if (s != std::floor(s))
+            throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
+                             "whole numbers");
+    return sweep;
+}
+
+/// The consist file's path, "" for trains of one wagon type; a consist's tables carry one
+/// axle load as their label.
+std::string consistFile(const ParameterSet& p, const std::vector<double>& loads) {
+    const std::string consist =
+        p.string("consist").empty()
+            ? ""
+            : requireDataFile(DataKind::Consist, p.string("consist"), "scenario parameters", "consist");
+    if (!consist.empty() && loads.size() != 1)
+        throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                         std::to_string(loads.size()) + " values",
+                         "one axle load (the label of a consist's tables) when consist is set");
+    return consist;
+}
+
+/// The static reference (the study's 5 km/h run) first, then the dynamic speeds.
+std::vector<double> caseSpeedsFrom(const std::vector<double>& speeds, double referenceSpeed) {
+    std::vector<double> caseSpeeds{referenceSpeed};
+    for (double v : speeds) {
+        if (v == referenceSpeed) continue;
+        if (v < referenceSpeed)
+            throw InputError(InputLocation{"scenario parameters", 0, "speeds"}, numberText(v),
+                             "speeds above reference_speed (" + numberText(referenceSpeed) +
+                                 " km/h, the static reference)");
+        caseSpeeds.push_back(v);
+    }
+    return caseSpeeds;
+}
+
+/// Every study depth under the centreline, then every one under the left rail.
+std::vector<ProbeSpec> studyProbes() {
+    std::vector<ProbeSpec> probes;
+    for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
+    for (double d : kStudyDepths) probes.push_back({d, 0.75, -1.0, "under left rail"});
+    return probes;
+}
+
+/// The wagon file of an axle load (vehicles/wagon-<load>t.urdf), "" when a consist is run.
+std::string wagonFile(double load, const std::string& consist) {
+    if (std::abs(load - std::round(load)) > 1e-9) {
+        throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                         numberText(load), "whole tonnes (one wagon file per load)");
+    }
+    const std::string wagon = "wagon-" + numberText(load) + "t";
+    return consist.empty()
+               ? requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads")
+               : "";
+}
+
+/// The files a case runs with: one wagon type (vehicle) or a consist, and the track.
+struct CaseFiles {
+    std::string vehicle, consist, track;
+};
+
+/// One case: the static reference (smooth rails, quasi-static unless asked otherwise) or a
+/// dynamic run with the irregularity of `seed`.
+CaseSpec makeCase(const ParameterSet& p, const CaseFiles& files, const std::vector<ProbeSpec>& probes,
+                  double satoA, double load, double v, double seed, bool reference) {
+    CaseSpec c;
+    std::ostringstream id;
+    id << numberText(load) << "t_" << numberText(v) << "kmh";
+    if (!reference) id << "_seed" << static_cast<long>(seed);
+    c.id = id.str();
+    c.coupling = p.string("coupling");
+    c.vehicleFile = files.vehicle;
+    c.consistFile = files.consist;
+    c.cars = static_cast<int>(p.integer("cars"));
+    c.speedKmh = v;
+    c.axleLoadT = load;
+    c.trackFile = files.track;
+    c.probes = probes;
+    c.timeStep = p.number("time_step");
+    c.integrator = p.string("integrator");
+    c.modalTrackDamping = p.string("track_damping") == "modal";
+    c.outputRateHz = p.number("output_rate_hz");
+    c.irregularity.enabled = !reference && p.boolean("irregularity");
+    c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
+    c.irregularity.satoA = satoA;
+    c.irregularity.seed = static_cast<std::uint64_t>(seed);
+    c.quasiStatic = reference && p.string("static_method") == "quasi-static";
+    c.geometry.leadDistance = p.number("lead_distance");
+    c.geometry.leadDistanceIrregular = p.number("lead_distance_irregular");
+    c.geometry.trailDistance = p.number("trail_distance");
+    c.geometry.quasiStaticStep = p.number("quasi_static_step");
+    c.tags = {{"reference", reference ? "static" : "dynamic"}};
+    return c;
+}
+
 class HeavyHaulStudy : public Scenario {
 public:
     std::string description() const override {
@@ -151,93 +266,24 @@ public:
     }
 
     std::vector<CaseSpec> cases(const ParameterSet& p) const override {
-        std::vector<double> loads = p.numbers("axle_loads");
-        std::vector<double> speeds = p.numbers("speeds");
-        if (p.string("preset") == "quick") {
-            loads = {30};
-            speeds = {5, 60, 100};
-        }
-        const std::vector<double> seeds = p.numbers("seeds");
-        requireDistinct(loads, "axle_loads");
-        requireDistinct(speeds, "speeds");
-        requireDistinct(seeds, "seeds");
-        for (double s : seeds)
-            if (s != std::floor(s))
-                throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
-                                 "whole numbers");
-        const std::string track =
-            requireDataFile(DataKind::Track, p.string("track"), "scenario parameters", "track");
-        const std::string consist =
-            p.string("consist").empty()
-                ? ""
-                : requireDataFile(DataKind::Consist, p.string("consist"), "scenario parameters", "consist");
-        if (!consist.empty() && loads.size() != 1)
-            throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
-                             std::to_string(loads.size()) + " values",
-                             "one axle load (the label of a consist's tables) when consist is set");
-        // The static reference (the study's 5 km/h run) first, then the dynamic speeds.
+        const SweepValues sweep = readSweepValues(p);
+        CaseFiles files;
+        files.track = requireDataFile(DataKind::Track, p.string("track"), "scenario parameters", "track");
+        files.consist = consistFile(p, sweep.loads);
         const double referenceSpeed = p.number("reference_speed");
-        std::vector<double> caseSpeeds{referenceSpeed};
-        for (double v : speeds) {
-            if (v == referenceSpeed) continue;
-            if (v < referenceSpeed)
-                throw InputError(InputLocation{"scenario parameters", 0, "speeds"}, numberText(v),
-                                 "speeds above reference_speed (" + numberText(referenceSpeed) +
-                                     " km/h, the static reference)");
-            caseSpeeds.push_back(v);
-        }
-
+        const std::vector<double> caseSpeeds = caseSpeedsFrom(sweep.speeds, referenceSpeed);
         const double satoA = satoCoefficient(p.string("sato_A"), static_cast<int>(p.integer("fra_class")),
                                              IrregularitySettings{}.lambdaSwitch);
-
-        std::vector<ProbeSpec> probes;
-        for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
-        for (double d : kStudyDepths) probes.push_back({d, 0.75, -1.0, "under left rail"});
+        const std::vector<ProbeSpec> probes = studyProbes();
 
         std::vector<CaseSpec> out;
-        for (double load : loads) {
-            if (std::abs(load - std::round(load)) > 1e-9) {
-                throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
-                                 numberText(load), "whole tonnes (one wagon file per load)");
-            }
-            const std::string wagon = "wagon-" + numberText(load) + "t";
-            const std::string vehicle =
-                consist.empty()
-                    ? requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads")
-                    : "";
+        for (double load : sweep.loads) {
+            files.vehicle = wagonFile(load, files.consist);
             for (double v : caseSpeeds) {
                 const bool reference = v == referenceSpeed;
-                const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : seeds;
-                for (double seed : caseSeeds) {
-                    CaseSpec c;
-                    std::ostringstream id;
-                    id << numberText(load) << "t_" << numberText(v) << "kmh";
-                    if (!reference) id << "_seed" << static_cast<long>(seed);
-                    c.id = id.str();
-                    c.coupling = p.string("coupling");
-                    c.vehicleFile = vehicle;
-                    c.consistFile = consist;
-                    c.cars = static_cast<int>(p.integer("cars"));
-                    c.speedKmh = v;
-                    c.axleLoadT = load;
-                    c.trackFile = track;
-                    c.probes = probes;
-                    c.timeStep = p.number("time_step");
-                    c.integrator = p.string("integrator");
-                    c.modalTrackDamping = p.string("track_damping") == "modal";
-                    c.outputRateHz = p.number("output_rate_hz");
-                    c.irregularity.enabled = !reference && p.boolean("irregularity");
-                    c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
-                    c.irregularity.satoA = satoA;
-                    c.irregularity.seed = static_cast<std::uint64_t>(seed);
-                    c.quasiStatic = reference && p.string("static_method") == "quasi-static";
-                    c.geometry.leadDistance = p.number("lead_distance");
-                    c.geometry.leadDistanceIrregular = p.number("lead_distance_irregular");
-                    c.geometry.trailDistance = p.number("trail_distance");
-                    c.geometry.quasiStaticStep = p.number("quasi_static_step");
-                    c.tags = {{"reference", reference ? "static" : "dynamic"}};
-                    out.push_back(c);
-                }
+                const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : sweep.seeds;
+                for (double seed : caseSeeds)
+                    out.push_back(makeCase(p, files, probes, satoA, load, v, seed, reference));
             }
         }
         return out;
