@@ -68,35 +68,27 @@ void checkInertia(const Context& ctx, const std::string& link, const urdf::Inert
                      "principal moments that satisfy the triangle inequality (a physical body)", "inertial/inertia@");
 }
 
-} // namespace
+// The steps of parseVehicle, in order.
 
-double VehicleDescription::totalMass() const {
-    double m = 0;
-    for (const auto& b : bodies) m += b.mass;
-    return m;
-}
-
-const char* toString(VehicleType type) { return type == VehicleType::Motor ? "motor" : "trailer"; }
-
-VehicleDescription loadVehicle(const std::string& path) { return parseVehicle(detail::readVehicleFile(path), path); }
-
-VehicleDescription parseVehicle(const std::string& urdfText, const std::string& file) {
-    const detail::ExpandedDocument document(urdfText, file);
-    const detail::RailTags tags = detail::readRailTags(document);
-    Context ctx{file, &tags};
-
+urdf::ModelInterfaceSharedPtr parseUrdf(const detail::ExpandedDocument& document, const Context& ctx) {
     urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(document.text());
     if (!model)
-        throw InputError(InputLocation{file, 0, "URDF"}, "rejected by urdfdom (its message is above)",
+        throw InputError(InputLocation{ctx.file, 0, "URDF"}, "rejected by urdfdom (its message is above)",
                          "a valid URDF robot");
     const urdf::LinkConstSharedPtr root = model->getRoot();
     if (root->inertial && root->inertial->mass != 0.0)
         ctx.failLink(root->name, "<inertial>", "present",
                      "none: the root link is the car frame, which moves with the train and carries no mass");
+    return model;
+}
 
-    // Standard part: every body link, its mass, inertia and design position.
-    std::map<std::string, RigidBodyDescription> links;
-    for (const auto& [name, link] : model->links_) {
+using BodyLinks = std::map<std::string, RigidBodyDescription>;
+
+// Standard part: every body link, its mass, inertia and design position.
+BodyLinks readBodyLinks(const urdf::ModelInterface& model, const Context& ctx) {
+    const urdf::LinkConstSharedPtr root = model.getRoot();
+    BodyLinks links;
+    for (const auto& [name, link] : model.links_) {
         if (name == root->name) continue;
         if (!link->inertial) ctx.failLink(name, "<inertial>", "(missing)", "an <inertial> block with <mass> and <inertia>");
         const urdf::Inertial& in = *link->inertial;
@@ -123,28 +115,31 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
         b.inertia = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
         links[name] = b;
     }
+    return links;
+}
 
-    VehicleDescription d;
-    d.file = file;
-    d.name = model->getName();
-    d.type = tags.vehicle.type == "motor" ? VehicleType::Motor : VehicleType::Trailer;
-    d.axleLoadTonnes = tags.vehicle.axleLoadTonnes;
-    d.length = tags.vehicle.length;
-    d.fixedAxleSpacing = tags.vehicle.fixedAxleSpacing;
-    d.bogieCentreDistance = tags.vehicle.bogieCentreDistance;
-
-    // Roles from the rail tags: the secondary stage hangs bogies under the car body, the primary
-    // stage hangs wheelsets under the bogies.
-    auto requireLink = [&](const std::string& tag, const detail::SourceLine& line, const std::string& key,
-                           const std::string& link) {
-        if (!links.count(link))
-            ctx.failTag(tag, line, key, "\"" + link + "\"", "the name of a body link with an <inertial> block");
-    };
+/// The body links by role, as the rail tags name them.
+struct BodyRoles {
     std::string carBody;
     std::vector<std::string> bogies;
+    std::vector<detail::WheelsetTag> wheelTags;
+};
+
+void requireBodyLink(const Context& ctx, const BodyLinks& links, const std::string& tag,
+                     const detail::SourceLine& line, const std::string& key, const std::string& link) {
+    if (!links.count(link))
+        ctx.failTag(tag, line, key, "\"" + link + "\"", "the name of a body link with an <inertial> block");
+}
+
+// Roles from the rail tags: the secondary stage hangs bogies under the car body, the primary
+// stage hangs wheelsets under the bogies. Every body link must have one role.
+BodyRoles assignBodyRoles(const detail::RailTags& tags, const BodyLinks& links, const Context& ctx) {
+    BodyRoles r;
+    std::string& carBody = r.carBody;
+    std::vector<std::string>& bogies = r.bogies;
     for (const auto& s : tags.suspensions) {
-        requireLink("rail:suspension", s.source, "parent", s.parent);
-        requireLink("rail:suspension", s.source, "child", s.child);
+        requireBodyLink(ctx, links, "rail:suspension", s.source, "parent", s.parent);
+        requireBodyLink(ctx, links, "rail:suspension", s.source, "child", s.child);
         if (s.stage != "secondary") continue;
         if (carBody.empty()) carBody = s.parent;
         if (s.parent != carBody)
@@ -156,9 +151,10 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
         ctx.failTag("robot", ctx.top(), "", "no <rail:suspension stage=\"secondary\">", "secondary suspension elements between the car body and two bogies");
     if (bogies.size() != 2)
         ctx.failTag("rail:suspension stage=\"secondary\"", ctx.top(), "child", std::to_string(bogies.size()) + " distinct bogies", "exactly 2");
-    std::vector<detail::WheelsetTag> wheelTags = tags.wheelsets;
+    r.wheelTags = tags.wheelsets;
+    const std::vector<detail::WheelsetTag>& wheelTags = r.wheelTags;
     for (const auto& w : wheelTags) {
-        requireLink("rail:wheelset", w.source, "link", w.link);
+        requireBodyLink(ctx, links, "rail:wheelset", w.source, "link", w.link);
         if (w.link == carBody || w.link == bogies[0] || w.link == bogies[1])
             ctx.failTag("rail:wheelset", w.source, "link", w.link, "a wheelset link, not the car body or a bogie");
         if (std::count_if(wheelTags.begin(), wheelTags.end(), [&](auto& o) { return o.link == w.link; }) > 1)
@@ -174,34 +170,48 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
             ctx.failLink(name, "", "not a car body, bogie or wheelset",
                          "every body to be named by a <rail:suspension> or <rail:wheelset> tag");
     }
+    return r;
+}
 
-    // Order: front bogie first (larger x), wheelsets front to back.
-    std::sort(bogies.begin(), bogies.end(), [&](auto& a, auto& b) { return links[a].designPosition[0] > links[b].designPosition[0]; });
+// The bodies in VehicleDescription's order: car body, front bogie first (larger x), wheelsets
+// front to back. Sorts the roles' bogies and wheel tags into that order; returns link → index.
+std::map<std::string, int> addBodies(const urdf::ModelInterface& model, const BodyLinks& links,
+                                     BodyRoles& roles, const Context& ctx, VehicleDescription& d) {
+    std::vector<std::string>& bogies = roles.bogies;
+    std::vector<detail::WheelsetTag>& wheelTags = roles.wheelTags;
+    std::sort(bogies.begin(), bogies.end(), [&](auto& a, auto& b) { return links.at(a).designPosition[0] > links.at(b).designPosition[0]; });
     std::sort(wheelTags.begin(), wheelTags.end(), [&](auto& a, auto& b) {
-        return links[a.link].designPosition[0] > links[b.link].designPosition[0];
+        return links.at(a.link).designPosition[0] > links.at(b.link).designPosition[0];
     });
     std::map<std::string, int> index;
     auto add = [&](const std::string& name, BodyRole role) {
         index[name] = static_cast<int>(d.bodies.size());
-        RigidBodyDescription b = links[name];
+        RigidBodyDescription b = links.at(name);
         b.role = role;
         d.bodies.push_back(b);
     };
-    add(carBody, BodyRole::CarBody);
+    add(roles.carBody, BodyRole::CarBody);
     add(bogies[0], BodyRole::Bogie);
     add(bogies[1], BodyRole::Bogie);
     for (int i = 0; i < 4; ++i) {
         const auto& w = wheelTags[i];
         add(w.link, BodyRole::Wheelset);
         d.wheelsets[i] = WheelsetDescription{3 + i, w.radius, w.contactHalfSpacing, w.profile};
-        const double z = links[w.link].designPosition[2];
+        const double z = links.at(w.link).designPosition[2];
         // The design configuration puts every wheel's lowest point on the rail top.
         if (std::abs(z - w.radius) > 1e-9)
-            ctx.failJoint(model->getLink(w.link)->parent_joint->name, "<origin> z", formatValue(z),
+            ctx.failJoint(model.getLink(w.link)->parent_joint->name, "<origin> z", formatValue(z),
                           "the wheel radius " + formatValue(w.radius) + " (the wheels rest on the rail top, z = 0)",
                           "origin@xyz");
     }
+    return index;
+}
 
+// Every suspension element between the indexed bodies; primary elements must hang a wheelset
+// from its own bogie, and every wheelset must be held by one.
+void addSuspensions(const detail::RailTags& tags, const std::map<std::string, int>& index,
+                    const std::vector<detail::WheelsetTag>& wheelTags, const Context& ctx,
+                    VehicleDescription& d) {
     for (const auto& s : tags.suspensions) {
         SuspensionDescription e;
         e.stage = s.stage == "primary" ? SuspensionStage::Primary : SuspensionStage::Secondary;
@@ -227,8 +237,11 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
         if (std::none_of(d.suspensions.begin(), d.suspensions.end(), [&](auto& e) { return e.child == 3 + i; }))
             ctx.failTag("rail:wheelset", wheelTags[i].source, "link", wheelTags[i].link, "a wheelset held by <rail:suspension stage=\"primary\"> elements");
     }
+}
 
-    // Declared figures against the bodies: a mismatch means the file was edited inconsistently.
+// Declared figures against the bodies: a mismatch means the file was edited inconsistently.
+void checkDeclaredFigures(const urdf::ModelInterface& model, const detail::RailTags& tags,
+                          const Context& ctx, const VehicleDescription& d) {
     const detail::SourceLine vline = tags.vehicle.source;
     const double wheelbaseFront = d.bodies[3].designPosition[0] - d.bodies[4].designPosition[0];
     const double wheelbaseRear = d.bodies[5].designPosition[0] - d.bodies[6].designPosition[0];
@@ -238,7 +251,7 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
         std::vector<std::string> keys;
         for (int b : bodies) {
             const std::string& link = d.bodies[b].link;
-            keys.push_back(what == "position" ? "joint " + model->getLink(link)->parent_joint->name + "/origin@xyz"
+            keys.push_back(what == "position" ? "joint " + model.getLink(link)->parent_joint->name + "/origin@xyz"
                                               : "link " + link + "/inertial/mass@value");
         }
         return tags.noteFor(keys);
@@ -257,6 +270,40 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
         ctx.failTag("rail:vehicle", vline, "axle_load_t", formatValue(d.axleLoadTonnes),
                     "the bodies' total mass / 4000 (total " + formatValue(d.totalMass()) + " kg, not " +
                         formatValue(expectedMass) + " kg)" + notesOf({0, 1, 2, 3, 4, 5, 6}, "mass"));
+}
+
+} // namespace
+
+double VehicleDescription::totalMass() const {
+    double m = 0;
+    for (const auto& b : bodies) m += b.mass;
+    return m;
+}
+
+const char* toString(VehicleType type) { return type == VehicleType::Motor ? "motor" : "trailer"; }
+
+VehicleDescription loadVehicle(const std::string& path) { return parseVehicle(detail::readVehicleFile(path), path); }
+
+VehicleDescription parseVehicle(const std::string& urdfText, const std::string& file) {
+    const detail::ExpandedDocument document(urdfText, file);
+    const detail::RailTags tags = detail::readRailTags(document);
+    const Context ctx{file, &tags};
+    const urdf::ModelInterfaceSharedPtr model = parseUrdf(document, ctx);
+    const BodyLinks links = readBodyLinks(*model, ctx);
+
+    VehicleDescription d;
+    d.file = file;
+    d.name = model->getName();
+    d.type = tags.vehicle.type == "motor" ? VehicleType::Motor : VehicleType::Trailer;
+    d.axleLoadTonnes = tags.vehicle.axleLoadTonnes;
+    d.length = tags.vehicle.length;
+    d.fixedAxleSpacing = tags.vehicle.fixedAxleSpacing;
+    d.bogieCentreDistance = tags.vehicle.bogieCentreDistance;
+
+    BodyRoles roles = assignBodyRoles(tags, links, ctx);
+    const std::map<std::string, int> index = addBodies(*model, links, roles, ctx, d);
+    addSuspensions(tags, index, roles.wheelTags, ctx, d);
+    checkDeclaredFigures(*model, tags, ctx, d);
     d.sourceFiles = document.files();
     return d;
 }
