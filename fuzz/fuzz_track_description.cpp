@@ -15,7 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto d = trackbed::track::parseTrackDescription(text, "fuzz.toml");
         // What the mesher relies on once the reader accepted a file (track_description.h).
         if (d.layers.size() != 4 || !(d.fastener.spacing > 0) || d.sleeperCount() < 4 ||
-            !(d.mesh.sizeFar >= d.mesh.sizeUnderTrack) || !std::isfinite(d.damping.alpha) ||
+            !(d.mesh.sizeFar >= d.mesh.sizeUnderTrack) || !(d.mesh.heightUnderTrack > 0) ||
+            !(d.mesh.heightMax >= d.mesh.heightUnderTrack && d.mesh.heightMax <= d.mesh.sizeFar) ||
+            d.mesh.subdivision[0] < 1 || d.mesh.subdivision[1] < 1 || d.mesh.subdivision[2] < 1 ||
+            !std::isfinite(d.damping.alpha) ||
             !std::isfinite(d.damping.beta) || !std::isfinite(d.baseLevel()))
             std::abort();
         (void)trackbed::track::definitionText(d);

@@ -35,20 +35,27 @@ void appendUnique(std::vector<double>& v, const std::vector<double>& pts) {
         if (v.empty() || p > v.back() + 1e-9) v.push_back(p);
 }
 
-// Meshes one band. `columns` are the y positions on its top row, `topIds` the existing node
-// ids there (−1: create). Returns the bottom row's node ids.
-std::vector<int> meshBand(CrossSectionMesh& m, const Band& band, const std::vector<double>& columns,
-                          const std::vector<int>& topIds, const std::vector<double>& rows) {
-    const int nc = static_cast<int>(columns.size());
+// Meshes one band. `coarse` are the y positions on its top row before subdivision; each of
+// its pieces holds `pieces` columns, whose nodes lie on the straight line between the coarse
+// columns' nodes of the same row, so that a subdivided quad is exactly its coarse quad split
+// (mappedY has a kink at the core's edge). `topIds` are the existing node ids on the top row
+// (−1: create), `rows` the subdivided rows. Returns the bottom row's node ids.
+std::vector<int> meshBand(CrossSectionMesh& m, const Band& band, const std::vector<double>& coarse,
+                          int pieces, const std::vector<int>& topIds, const std::vector<double>& rows) {
+    const int nc = static_cast<int>(pieces * (coarse.size() - 1) + 1);
+    assert(static_cast<int>(topIds.size()) == nc);
     std::vector<int> above(nc), current(nc);
     for (size_t i = 0; i < rows.size(); ++i) {
         for (int j = 0; j < nc; ++j) {
             if (i == 0 && topIds[j] >= 0) {
                 current[j] = topIds[j];
-            } else {
-                current[j] = static_cast<int>(m.nodes.size());
-                m.nodes.emplace_back(mappedY(band, columns[j], rows[i]), rows[i]);
+                continue;
             }
+            const int c = j / pieces, r = j % pieces;
+            double y = mappedY(band, coarse[c], rows[i]);
+            if (r > 0) y += (mappedY(band, coarse[c + 1], rows[i]) - y) * r / pieces;
+            current[j] = static_cast<int>(m.nodes.size());
+            m.nodes.emplace_back(y, rows[i]);
         }
         if (i > 0) {
             for (int j = 0; j + 1 < nc; ++j) {
@@ -61,28 +68,18 @@ std::vector<int> meshBand(CrossSectionMesh& m, const Band& band, const std::vect
 }
 
 // Extends a row of columns (y ascending, symmetric) with graded shoulder columns out to
-// ±outer; the new columns get id −1 (created by meshBand).
-void addShoulders(std::vector<double>& columns, std::vector<int>& ids, double outer, double hFar,
-                  double growth) {
+// ±outer.
+void addShoulders(std::vector<double>& columns, double outer, double hFar, double growth) {
     assert(columns.size() >= 2);
     const double inner = columns.back();
     if (outer <= inner + 1e-9) return;
     const double start = std::min(hFar, growth * (columns[columns.size() - 1] - columns[columns.size() - 2]));
     const std::vector<double> right = gradedPoints(inner, outer, start, growth, hFar);
     std::vector<double> merged;
-    std::vector<int> mergedIds;
-    for (auto it = right.rbegin(); it + 1 != right.rend(); ++it) {
-        merged.push_back(-*it);
-        mergedIds.push_back(-1);
-    }
+    for (auto it = right.rbegin(); it + 1 != right.rend(); ++it) merged.push_back(-*it);
     merged.insert(merged.end(), columns.begin(), columns.end());
-    mergedIds.insert(mergedIds.end(), ids.begin(), ids.end());
-    for (size_t i = 1; i < right.size(); ++i) {
-        merged.push_back(right[i]);
-        mergedIds.push_back(-1);
-    }
+    merged.insert(merged.end(), right.begin() + 1, right.end());
     columns = std::move(merged);
-    ids = std::move(mergedIds);
 }
 
 } // namespace
@@ -91,48 +88,68 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
     assert(!d.layers.empty());
     CrossSectionMesh m;
     const double h = d.mesh.sizeUnderTrack, hFar = d.mesh.sizeFar, g = d.mesh.growth;
+    // Element heights (rows) have their own size, grading and largest size under the track.
+    const double hRow = d.mesh.heightUnderTrack, gRow = d.mesh.heightGrowth, hRowMax = d.mesh.heightMax;
+    const int ny = d.mesh.subdivision[1], nz = d.mesh.subdivision[2];
     const Layer& ballast = d.layers[0];
 
+    // The mesh is laid out on the unsubdivided ("coarse") lines, which the grading rules act
+    // on, and then every column is split into ny and every row into nz equal pieces: 2 and 2
+    // halve every element of the section, nested in the coarse mesh.
     // Ballast top: nodes at the centreline, the rail seats, the sleeper ends and the edges.
     std::vector<double> keys = {-0.5 * ballast.topWidth, -0.5 * d.sleeper.length,
                                 -d.rail.lateralPosition, 0.0, d.rail.lateralPosition,
                                 0.5 * d.sleeper.length, 0.5 * ballast.topWidth};
-    std::vector<double> columns;
+    std::vector<double> coarse;
     for (size_t k = 0; k + 1 < keys.size(); ++k) {
         if (keys[k + 1] - keys[k] < 1e-9) continue;
-        appendUnique(columns, uniformPoints(keys[k], keys[k + 1], h));
+        appendUnique(coarse, uniformPoints(keys[k], keys[k + 1], h));
     }
-    std::vector<int> topIds(columns.size(), -1);
+    // Columns of the subdivided line.
+    auto fineCount = [&] { return ny * (coarse.size() - 1) + 1; };
+    std::vector<int> topIds(fineCount(), -1);
     std::vector<int> ballastTopIds;
 
+    // Shoulder columns out to ±outer on the coarse line; the fine line inherits the ids of the
+    // band above's bottom row in its middle.
+    auto widen = [&](double outer, double maxSize, const std::vector<int>& aboveIds) {
+        addShoulders(coarse, outer, maxSize, g);
+        const size_t n = fineCount();
+        assert(n >= aboveIds.size() && (n - aboveIds.size()) % 2 == 0);
+        const size_t added = (n - aboveIds.size()) / 2;
+        topIds.assign(n, -1);
+        for (size_t j = 0; j < aboveIds.size(); ++j) topIds[added + j] = aboveIds[j];
+    };
+    auto takeBottom = [&](const std::vector<int>& bottomIds) {
+        // The coarse line at the band's bottom: every ny-th node of the fine bottom row.
+        coarse.clear();
+        for (size_t j = 0; j < bottomIds.size(); j += ny) coarse.push_back(m.nodes[bottomIds[j]].x());
+    };
+
     double zTop = d.ballastTop();
-    double lastRowSize = h;
-    std::vector<double> bottomColumns;
+    double lastRowSize = hRow;
     std::vector<int> bottomIds;
     for (size_t k = 0; k < d.layers.size(); ++k) {
         const Layer& l = d.layers[k];
         Band band{zTop, zTop - l.thickness, 0.5 * l.topWidth, 0.5 * l.bottomWidth(),
                   static_cast<int>(k), std::min(0.5 * d.sleeper.length, 0.45 * l.topWidth)};
-        if (k > 0) {
-            // Inherit the band above's bottom row and add shoulder columns out to this top edge.
-            columns = bottomColumns;
-            topIds = bottomIds;
-            addShoulders(columns, topIds, band.halfTop, hFar, g);
-        }
+        // Inherit the band above's bottom row and add shoulder columns out to this top edge.
+        if (k > 0) widen(band.halfTop, hFar, bottomIds);
+        // Rows: the ballast uniform, every lower band graded on from the band above's last row.
         std::vector<double> rows =
-            k == 0 ? uniformPoints(band.zBottom, band.zTop, h)
-                   : gradedPoints(band.zTop, band.zBottom, std::min(hFar, std::max(h, lastRowSize)),
-                                  g, hFar);
+            k == 0 ? uniformPoints(band.zBottom, band.zTop, hRow)
+                   : gradedPoints(band.zTop, band.zBottom,
+                                  std::min(hRowMax, std::max(hRow, lastRowSize)), gRow, hRowMax);
         if (k == 0) std::reverse(rows.begin(), rows.end()); // top to bottom
-        lastRowSize = std::fabs(rows[rows.size() - 1] - rows[rows.size() - 2]) * g;
+        lastRowSize = std::fabs(rows[rows.size() - 1] - rows[rows.size() - 2]) * gRow;
+        rows = subdividedPoints(rows, nz);
         const size_t firstNew = m.nodes.size();
-        bottomIds = meshBand(m, band, columns, topIds, rows);
+        bottomIds = meshBand(m, band, coarse, ny, topIds, rows);
         if (k == 0) {
             // The ballast's top row was created first, in column order.
-            for (size_t j = 0; j < columns.size(); ++j) ballastTopIds.push_back(int(firstNew + j));
+            for (size_t j = 0; j < fineCount(); ++j) ballastTopIds.push_back(int(firstNew + j));
         }
-        bottomColumns.clear();
-        for (int id : bottomIds) bottomColumns.push_back(m.nodes[id].x());
+        takeBottom(bottomIds);
         zTop = band.zBottom;
     }
 
@@ -140,14 +157,14 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
     {
         const double half = 0.5 * d.foundation.width;
         Band band{zTop, zTop - d.foundation.thickness, half, half, kFoundation, half};
-        columns = bottomColumns;
-        topIds = bottomIds;
-        addShoulders(columns, topIds, half, hFar, g);
+        widen(half, hFar, bottomIds);
+        // Below the probes' depths: the rows grow on from the embankment's last row to size_far.
         std::vector<double> rows = gradedPoints(band.zTop, band.zBottom,
-                                                std::min(hFar, std::max(h, lastRowSize)), g, hFar);
+                                                std::min(hFar, std::max(hRow, lastRowSize)), gRow, hFar);
+        rows = subdividedPoints(rows, nz);
         const size_t firstQuad = m.quads.size();
-        m.baseNodes = meshBand(m, band, columns, topIds, rows);
-        const int nq = static_cast<int>(columns.size()) - 1;
+        m.baseNodes = meshBand(m, band, coarse, ny, topIds, rows);
+        const int nq = static_cast<int>(fineCount()) - 1;
         for (size_t q = firstQuad; q < m.quads.size(); ++q) {
             const int j = static_cast<int>((q - firstQuad) % nq);
             if (j == 0) m.leftEdgeQuads.push_back(static_cast<int>(q));
@@ -164,8 +181,10 @@ CrossSectionMesh buildCrossSectionMesh(const TrackDescription& d) {
         }
         // At least two elements through the sleeper's height: a single fully integrated
         // trilinear hexahedron through a bending member locks in shear and is far too stiff.
-        const std::vector<double> rows = uniformPoints(
-            d.ballastTop(), d.ballastTop() + d.sleeper.height, std::min(h, 0.5 * d.sleeper.height));
+        const std::vector<double> rows = subdividedPoints(
+            uniformPoints(d.ballastTop(), d.ballastTop() + d.sleeper.height,
+                          std::min(hRow, 0.5 * d.sleeper.height)),
+            nz);
         const int nc = static_cast<int>(cols.size());
         std::vector<int> below(nc), current(nc);
         for (size_t i = 0; i < rows.size(); ++i) {

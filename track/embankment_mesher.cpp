@@ -16,27 +16,36 @@ namespace {
 
 struct Planes {
     std::vector<double> x;
-    std::vector<std::array<int, 3>> sleeper; // plane index of the low edge, centre, high edge
+    /// Per sleeper: the plane indices from its low edge to its high edge, and which of them
+    /// is the centre (the rail seats' plane).
+    std::vector<std::vector<int>> sleeper;
+    std::vector<int> sleeperCentre;
 };
 
 Planes buildPlanes(const TrackDescription& d) {
     Planes p;
     const double s = d.fastener.spacing, w = d.sleeper.width, hx = d.mesh.sizeAlongTrack;
-    const int n = d.sleeperCount();
-    auto addSegment = [&](double a, double b) {
-        const std::vector<double> pts = uniformPoints(a, b, hx);
-        for (size_t i = p.x.empty() ? 0 : 1; i < pts.size(); ++i) p.x.push_back(pts[i]);
+    const int n = d.sleeperCount(), pieces = d.mesh.subdivision[0];
+    // Appends pts[1…]; pts[0] is already the last plane.
+    auto addSegment = [&](const std::vector<double>& pts) {
+        for (size_t i = 1; i < pts.size(); ++i) p.x.push_back(pts[i]);
     };
     p.x.push_back(0.0);
     for (int i = 0; i < n; ++i) {
         const double c = (i + 0.5) * s;
-        addSegment(p.x.back(), c - 0.5 * w);
-        const int lo = static_cast<int>(p.x.size()) - 1;
-        p.x.push_back(c);
-        p.x.push_back(c + 0.5 * w);
-        p.sleeper.push_back({lo, lo + 1, lo + 2});
+        addSegment(subdividedPoints(uniformPoints(p.x.back(), c - 0.5 * w, hx), pieces));
+        std::vector<int> planes{static_cast<int>(p.x.size()) - 1};
+        auto addHalf = [&](double from, double to) {
+            // Each half of the sleeper is one element along x, split like every other element.
+            addSegment(subdividedPoints({from, to}, pieces));
+            for (int k = planes.back() + 1; k < static_cast<int>(p.x.size()); ++k) planes.push_back(k);
+        };
+        addHalf(c - 0.5 * w, c);
+        p.sleeperCentre.push_back(planes.back());
+        addHalf(c, c + 0.5 * w);
+        p.sleeper.push_back(planes);
     }
-    addSegment(p.x.back(), d.modelLength);
+    addSegment(subdividedPoints(uniformPoints(p.x.back(), d.modelLength, hx), pieces));
     return p;
 }
 
@@ -95,12 +104,16 @@ TrackMesh buildTrackMesh(const TrackDescription& d) {
         }
     }
 
-    // Sleepers: three planes each (low edge, centre, high edge).
+    // Sleepers: the planes from the low edge to the high edge.
     std::set<int> sleeperNodeSet;
-    std::vector<std::array<std::vector<int>, 3>> sleeperIds(planes.sleeper.size());
+    std::vector<std::vector<std::vector<int>>> sleeperIds(planes.sleeper.size());
+    std::vector<int> centreIndex(planes.sleeper.size());
     for (size_t s = 0; s < planes.sleeper.size(); ++s) {
-        for (int t = 0; t < 3; ++t) {
-            const int plane = planes.sleeper[s][t];
+        const std::vector<int>& sp = planes.sleeper[s];
+        sleeperIds[s].resize(sp.size());
+        for (size_t t = 0; t < sp.size(); ++t) {
+            const int plane = sp[t];
+            if (plane == planes.sleeperCentre[s]) centreIndex[s] = static_cast<int>(t);
             auto& ids = sleeperIds[s][t];
             for (size_t k = 0; k < cs.sleeperNodes.size(); ++k) {
                 if (cs.sleeperShared[k] >= 0) {
@@ -112,7 +125,7 @@ TrackMesh buildTrackMesh(const TrackDescription& d) {
                 }
             }
         }
-        for (int t = 0; t < 2; ++t) {
+        for (size_t t = 0; t + 1 < sp.size(); ++t) {
             const auto& lo = sleeperIds[s][t];
             const auto& hi = sleeperIds[s][t + 1];
             for (const auto& q : cs.sleeperQuads) {
@@ -145,7 +158,7 @@ TrackMesh buildTrackMesh(const TrackDescription& d) {
 
     // Fasteners: rail node at the sleeper centre ↔ the sleeper-top node under the rail.
     for (int s = 0; s < nSleepers; ++s) {
-        const auto& centre = sleeperIds[s][1];
+        const auto& centre = sleeperIds[s][centreIndex[s]];
         for (int r = 0; r < 2; ++r) {
             const double y = mesh.rails[r].y;
             int seat = -1;

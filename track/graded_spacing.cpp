@@ -46,4 +46,16 @@ std::vector<double> gradedPoints(double from, double to, double startSize, doubl
     return p;
 }
 
+std::vector<double> subdividedPoints(const std::vector<double>& points, int pieces) {
+    assert(pieces >= 1);
+    if (points.size() < 2 || pieces == 1) return points;
+    std::vector<double> out{points.front()};
+    for (size_t i = 0; i + 1 < points.size(); ++i) {
+        for (int k = 1; k < pieces; ++k)
+            out.push_back(points[i] + (points[i + 1] - points[i]) * k / pieces);
+        out.push_back(points[i + 1]);
+    }
+    return out;
+}
+
 } // namespace trackbed::track

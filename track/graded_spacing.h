@@ -15,4 +15,7 @@ std::vector<double> uniformPoints(double a, double b, double maxSize);
 std::vector<double> gradedPoints(double from, double to, double startSize, double growth,
                                  double maxSize);
 
+/// The points with every piece split into `pieces` equal parts (pieces ≥ 1), in the same order.
+std::vector<double> subdividedPoints(const std::vector<double>& points, int pieces);
+
 } // namespace trackbed::track

@@ -53,6 +53,35 @@ Fastener readFastener(TomlTable t) {
     return f;
 }
 
+// [mesh] subdivide: one integer for all three directions, or [along x, y, z].
+std::array<int, 3> readSubdivision(TomlTable& t) {
+    const char* key = "subdivide";
+    if (!t.has(key)) return {1, 1, 1};
+    const std::string expected =
+        "an integer in [1, 4], or an array [x, y, z] of three such integers";
+    try {
+        const int n = static_cast<int>(t.integer(key, 1, 4));
+        return {n, n, n};
+    } catch (const InputError& scalar) {
+        std::vector<double> v;
+        try {
+            v = t.numbers(key);
+        } catch (const InputError&) {
+            t.fail(key, scalar.value(), expected);
+        }
+        std::string shown = "[";
+        for (size_t i = 0; i < v.size(); ++i) shown += (i ? ", " : "") + formatValue(v[i]);
+        shown += "]";
+        if (v.size() != 3) t.fail(key, shown, expected);
+        std::array<int, 3> out{};
+        for (int i = 0; i < 3; ++i) {
+            if (v[i] != std::floor(v[i]) || v[i] < 1 || v[i] > 4) t.fail(key, shown, expected);
+            out[i] = static_cast<int>(v[i]);
+        }
+        return out;
+    }
+}
+
 Sleeper readSleeper(TomlTable t) {
     Sleeper s;
     s.material = readMaterial(t);
@@ -154,17 +183,36 @@ static TrackDescription readFromTable(TomlTable root) {
         d.mesh.sizeFar = t.number("size_far", Range::positive());
         d.mesh.growth = t.number("growth", 1.3, Range::closed(1.0, 3.0));
         d.mesh.sizeAlongTrack = t.number("size_along_track", d.mesh.sizeUnderTrack, Range::positive());
+        d.mesh.heightUnderTrack = t.number("height_under_track", d.mesh.sizeUnderTrack, Range::positive());
+        d.mesh.heightGrowth = t.number("height_growth", d.mesh.growth, Range::closed(1.0, 3.0));
+        d.mesh.heightMax = t.number("height_max", d.mesh.sizeFar, Range::positive());
+        d.mesh.subdivision = readSubdivision(t);
         if (d.mesh.sizeFar < d.mesh.sizeUnderTrack) {
             t.fail("size_far", formatValue(d.mesh.sizeFar),
                    "a size >= size_under_track = " + formatValue(d.mesh.sizeUnderTrack));
         }
-        // An element taller than a layer would blur the layer boundary the study reports on.
+        // An element taller or wider than a layer would blur the layer boundary the study
+        // reports on.
         for (const Layer& l : d.layers) {
             if (d.mesh.sizeUnderTrack > l.thickness) {
                 t.fail("size_under_track", formatValue(d.mesh.sizeUnderTrack),
                        "a size <= the thickness " + formatValue(l.thickness) + " m of layer '" +
                            l.name + "'");
             }
+            if (d.mesh.heightUnderTrack > l.thickness) {
+                t.fail("height_under_track", formatValue(d.mesh.heightUnderTrack),
+                       "a height <= the thickness " + formatValue(l.thickness) + " m of layer '" +
+                           l.name + "'");
+            }
+        }
+        if (d.mesh.heightUnderTrack > d.mesh.sizeFar) {
+            t.fail("height_under_track", formatValue(d.mesh.heightUnderTrack),
+                   "a height <= size_far = " + formatValue(d.mesh.sizeFar));
+        }
+        if (d.mesh.heightMax < d.mesh.heightUnderTrack || d.mesh.heightMax > d.mesh.sizeFar) {
+            t.fail("height_max", formatValue(d.mesh.heightMax),
+                   "a height in [height_under_track, size_far] = [" +
+                       formatValue(d.mesh.heightUnderTrack) + ", " + formatValue(d.mesh.sizeFar) + "]");
         }
         t.finish();
     }
@@ -295,6 +343,13 @@ std::string definitionText(const TrackDescription& d) {
     o << "model.length = " << d.modelLength << "\n";
     o << "mesh = " << d.mesh.sizeUnderTrack << " " << d.mesh.sizeFar << " " << d.mesh.growth
       << " " << d.mesh.sizeAlongTrack << "\n";
+    // Only when they differ from their defaults, so that descriptions without these keys keep
+    // their text (the defaults follow from the line above).
+    const MeshSizes& m = d.mesh;
+    if (m.heightUnderTrack != m.sizeUnderTrack || m.heightGrowth != m.growth || m.heightMax != m.sizeFar)
+        o << "mesh.heights = " << m.heightUnderTrack << " " << m.heightGrowth << " " << m.heightMax << "\n";
+    if (m.subdivision != std::array<int, 3>{1, 1, 1})
+        o << "mesh.subdivide = " << m.subdivision[0] << " " << m.subdivision[1] << " " << m.subdivision[2] << "\n";
     o << "damping = " << d.damping.alpha << " " << d.damping.beta << "\n";
     // Only when set, so that the keys of Rayleigh-damped models keep their text.
     if (d.damping.constantRatio > 0.0) o << "damping_constant_ratio = " << d.damping.constantRatio << "\n";

@@ -7,6 +7,7 @@
 // Units: SI throughout (Pa, kg/m³, m, N/m, N·s/m); the files state the same units.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -69,15 +70,25 @@ struct Foundation {
     double width = 0.0;     ///< full width along y (m), ≥ the embankment's bottom width
 };
 
-/// Target element sizes. Under the track (|y| ≤ ballast top half-width, depth ≤ ballast and
-/// bedding surface) elements are about `sizeUnderTrack`; away from it sizes grow by at most
-/// `growth` per element up to `sizeFar`. Along x the sleepers fix the grid (sleeper edges and
-/// centres are nodes); gaps between sleepers are split into pieces ≤ `sizeAlongTrack`.
+/// Target element sizes. Under the track (|y| ≤ ballast top half-width) columns are about
+/// `sizeUnderTrack` wide; away from it column widths grow by at most `growth` per element up
+/// to `sizeFar`. Element heights (rows) are their own: the ballast's rows are about
+/// `heightUnderTrack`, every lower band's rows grow on from the band above's by at most
+/// `heightGrowth` per row, up to `heightMax` in the embankment layers and up to `sizeFar` in
+/// the foundation. Along x the sleepers fix the grid (sleeper edges and centres are nodes);
+/// gaps between sleepers are split into pieces ≤ `sizeAlongTrack`. Finally every element is
+/// split into `subdivision` equal parts along x, y and z (a nested refinement).
 struct MeshSizes {
-    double sizeUnderTrack = 0.0; ///< m
-    double sizeFar = 0.0;        ///< m
-    double growth = 1.3;         ///< ratio of neighbouring element sizes, in [1, 3]
-    double sizeAlongTrack = 0.0; ///< m
+    double sizeUnderTrack = 0.0;   ///< m
+    double sizeFar = 0.0;          ///< m
+    double growth = 1.3;           ///< ratio of neighbouring element sizes, in [1, 3]
+    double sizeAlongTrack = 0.0;   ///< m
+    double heightUnderTrack = 0.0; ///< m; default sizeUnderTrack
+    double heightGrowth = 1.3;     ///< ratio of neighbouring row heights, in [1, 3]; default growth
+    double heightMax = 0.0;        ///< m, in [heightUnderTrack, sizeFar]; default sizeFar
+    /// Pieces each element is split into along x, y, z (1 1 1: none; 2 2 2: the mesh twice
+    /// as fine in each direction).
+    std::array<int, 3> subdivision{1, 1, 1};
 };
 
 /// Material damping of the whole model (plus the dashpots in FullModel::extraDamping), in one

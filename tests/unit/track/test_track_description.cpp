@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 using namespace trackbed::track;
 using trackbed::InputError;
@@ -130,4 +131,64 @@ TEST(TrackDescription, RefusesBadDampingForms) {
     expectRefused(withDamping("form = \"constant_ratio\"\ndamping_ratio = 0.0"),
                   {"damping.damping_ratio", "0", "> 0"});
     expectRefused(withDamping("form = \"constant_ratio\""), {"damping.damping_ratio"});
+}
+
+using trackbed::formatValue;
+using trackbed::track::testing::withKey;
+
+namespace {
+// The heavy-haul text without the optional height and subdivision keys of [mesh].
+std::string withoutHeightKeys() {
+    std::istringstream in(heavyHaulText());
+    std::string out, line;
+    while (std::getline(in, line))
+        if (line.rfind("height_", 0) != 0 && line.rfind("subdivide", 0) != 0) out += line + "\n";
+    return out;
+}
+} // namespace
+
+TEST(TrackDescription, HeightKeysDefaultToTheSizeKeys) {
+    const std::string base = withoutHeightKeys();
+    const TrackDescription d = parseTrackDescription(base, "d.toml");
+    EXPECT_EQ(d.mesh.heightUnderTrack, d.mesh.sizeUnderTrack);
+    EXPECT_EQ(d.mesh.heightGrowth, d.mesh.growth);
+    EXPECT_EQ(d.mesh.heightMax, d.mesh.sizeFar);
+    EXPECT_EQ(d.mesh.subdivision, (std::array<int, 3>{1, 1, 1}));
+    // Without them the definition (the reduced model's cache key) has the one mesh line it
+    // had before the keys existed.
+    std::istringstream lines(definitionText(d));
+    std::vector<std::string> meshLines;
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("mesh", 0) == 0) meshLines.push_back(line);
+    ASSERT_EQ(meshLines.size(), 1u);
+    EXPECT_EQ(meshLines[0].rfind("mesh = ", 0), 0u) << meshLines[0];
+    // Given explicitly at their defaults they define the same model (same definition text).
+    std::string t = withKey(base, "mesh", "height_under_track", formatValue(d.mesh.sizeUnderTrack));
+    t = withKey(t, "mesh", "height_growth", formatValue(d.mesh.growth));
+    t = withKey(t, "mesh", "height_max", formatValue(d.mesh.sizeFar));
+    t = withKey(t, "mesh", "subdivide", "1");
+    EXPECT_EQ(definitionText(parseTrackDescription(t, "e.toml")), definitionText(d));
+    // Any of them set otherwise is a different model.
+    for (const auto& [key, value] : std::vector<std::pair<const char*, const char*>>{
+             {"height_under_track", "0.12"}, {"height_growth", "1.2"}, {"height_max", "1.0"},
+             {"subdivide", "2"}, {"subdivide", "[1, 1, 2]"}})
+        EXPECT_NE(definitionText(parseTrackDescription(withKey(base, "mesh", key, value), "k.toml")),
+                  definitionText(d))
+            << key;
+    const TrackDescription s = parseTrackDescription(withKey(base, "mesh", "subdivide", "[2, 1, 3]"), "s.toml");
+    EXPECT_EQ(s.mesh.subdivision, (std::array<int, 3>{2, 1, 3}));
+}
+
+TEST(TrackDescription, RefusesBadHeightAndSubdivisionKeys) {
+    const std::string t = withoutHeightKeys();
+    expectRefused(withKey(t, "mesh", "height_under_track", "0.5"),
+                  {"bad.toml:", "mesh.height_under_track", "0.5", "thickness 0.35 m of layer 'ballast'"});
+    expectRefused(withKey(t, "mesh", "height_under_track", "0"), {"mesh.height_under_track", "0", "> 0"});
+    expectRefused(withKey(t, "mesh", "height_growth", "0.9"), {"mesh.height_growth", "0.9", "[1, 3]"});
+    expectRefused(withKey(t, "mesh", "height_max", "0.1"),
+                  {"bad.toml:", "mesh.height_max", "0.1", "a height in [height_under_track, size_far]"});
+    expectRefused(withKey(t, "mesh", "height_max", "6"), {"mesh.height_max", "6", ", 5]"});
+    for (const char* bad : {"0", "5", "1.5", "\"2\"", "[1, 2]", "[1, 2.5, 1]", "[1, 5, 1]"})
+        expectRefused(withKey(t, "mesh", "subdivide", bad),
+                      {"bad.toml:", "mesh.subdivide", "an integer in [1, 4], or an array [x, y, z]"});
 }

@@ -33,6 +33,20 @@ inline std::string withValue(std::string text, const std::string& table, const s
     return text;
 }
 
+/// Sets `key` in `[table]` to `value`: replaces its line if the key is there, else adds a line
+/// after the table's header (for optional keys the file leaves out).
+inline std::string withKey(std::string text, const std::string& table, const std::string& key,
+                           const std::string& value) {
+    const size_t t = text.find("[" + table + "]");
+    if (t == std::string::npos) throw std::runtime_error("no table " + table);
+    size_t next = text.find("\n[", t + 1);
+    if (next == std::string::npos) next = text.size();
+    const size_t k = text.find("\n" + key + " ", t);
+    if (k != std::string::npos && k < next) return withValue(text, table, key, value);
+    const size_t eol = text.find('\n', t);
+    return text.insert(eol + 1, key + " = " + value + "\n");
+}
+
 /// Renames key `key` in `[table]` to `newKey` (to make a typo).
 inline std::string withRenamedKey(std::string text, const std::string& table, const std::string& key,
                                   const std::string& newKey) {
