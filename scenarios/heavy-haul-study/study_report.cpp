@@ -5,11 +5,14 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -20,10 +23,19 @@ namespace trackbed::heavy_haul_study {
 
 namespace {
 
-// Mean over seeds of the maxima of one (axle load, speed) at one probe.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Mean over seeds of the maxima of one (axle load, speed) at one probe. Accelerations are
+// NaN for quasi-static runs and couplings that do not model az: shown blank, not 0.
 struct Cell {
-    double sigmaKPa = 0.0, azMs2 = 0.0;
-    double azLowPassMs2 = 0.0; ///< after the run loop's zero-phase 100 Hz low-pass
+    double sigmaKPa = 0.0;
+    double azMs2 = 0.0;          ///< unfiltered
+    double az50Ms2 = 0.0;        ///< after the run loop's zero-phase 50 Hz low-pass
+    double az100Ms2 = 0.0;       ///< … and 100 Hz low-pass
+    double azResolvedMs2 = 0.0;  ///< after the low-pass at the probe's resolved band: the result
+    /// Hz, the lowest of the seeds' resolved bands (they share the track model and output
+    /// rate, so it is one value); 0 = the coupling states none.
+    double bandHz = kInf;
     int count = 0;
 };
 // key: (axle load, speed, lateral, depth)
@@ -34,6 +46,21 @@ struct Collected {
     std::set<double> loads, speeds, laterals;
     std::map<std::pair<double, double>, std::string> folderOf; // (load, speed) → a case folder
 };
+
+void addProbe(Cell& cell, const ProbeResult& p) {
+    cell.sigmaKPa += p.maxSigmaZZ / 1e3;
+    cell.azMs2 += p.maxAz;
+    cell.az50Ms2 += p.maxAzBelow(50.0);
+    cell.az100Ms2 += p.maxAzBelow(100.0);
+    cell.azResolvedMs2 += p.maxAzResolved;
+    cell.bandHz = std::min(cell.bandHz, p.resolvedBandHz);
+    ++cell.count;
+}
+
+void divideByCount(Cell& cell) {
+    for (double* v : {&cell.sigmaKPa, &cell.azMs2, &cell.az50Ms2, &cell.az100Ms2, &cell.azResolvedMs2})
+        *v /= cell.count;
+}
 
 Collected collect(const std::vector<CaseResult>& results) {
     Collected c;
@@ -46,21 +73,11 @@ Collected collect(const std::vector<CaseResult>& results) {
         c.speeds.insert(speed);
         c.folderOf.emplace(std::make_pair(load, speed), r.folder);
         for (const ProbeResult& p : s.probes) {
-            const double lat = p.probe.lateral;
-            c.laterals.insert(lat);
-            Cell& cell = c.cells[Key{load, speed, lat, p.probe.depth}];
-            cell.sigmaKPa += p.maxSigmaZZ / 1e3;
-            cell.azMs2 += p.maxAz;
-            // NaN for quasi-static runs and couplings that do not model az: shown blank, not 0.
-            cell.azLowPassMs2 += p.maxAzBelow(100.0);
-            ++cell.count;
+            c.laterals.insert(p.probe.lateral);
+            addProbe(c.cells[Key{load, speed, p.probe.lateral, p.probe.depth}], p);
         }
     }
-    for (auto& kv : c.cells) {
-        kv.second.sigmaKPa /= kv.second.count;
-        kv.second.azMs2 /= kv.second.count;
-        kv.second.azLowPassMs2 /= kv.second.count;
-    }
+    for (auto& kv : c.cells) divideByCount(kv.second);
     return c;
 }
 
@@ -71,10 +88,55 @@ std::string num(double v, int digits = 4) {
     return b;
 }
 
-// A table written both as CSV and as Markdown.
+// ---- the resolved band ------------------------------------------------------------------
+
+/// An acceleration maximum taken over a fixed band (Hz; infinite: unfiltered), reported beside
+/// the resolved one and marked where its band reaches beyond the probe's resolved band.
+struct FixedBand {
+    const char* name;  ///< in column and row names
+    double cutoffHz;
+    double Cell::*value;
+};
+const std::array<FixedBand, 3> kFixedBands = {{{"unfiltered", kInf, &Cell::azMs2},
+                                                {"50Hz", 50.0, &Cell::az50Ms2},
+                                                {"100Hz", 100.0, &Cell::az100Ms2}}};
+
+/// True when a low-pass at `cutoffHz` keeps content above `bandHz`. A band equal to the
+/// cut-off within round-off (1e-9 relative, far below any filter's resolution) is the same
+/// filter and is not beyond.
+bool beyondBand(double cutoffHz, double bandHz) { return cutoffHz > bandHz * (1.0 + 1e-9); }
+
+/// "true"/"false" for a maximum over `cutoffHz` against the band; blank without a band.
+std::string beyondFlag(double cutoffHz, double bandHz) {
+    if (!(bandHz > 0) || !std::isfinite(bandHz)) return "";
+    return beyondBand(cutoffHz, bandHz) ? "true" : "false";
+}
+
+std::string bandText(double bandHz) { return bandHz > 0 && std::isfinite(bandHz) ? num(bandHz) : ""; }
+
+/// The mark a Markdown cell gets when its beyond-band flag is "true", and its note.
+const char* const kBeyondMark = " (beyond band)";
+const char* const kBeyondMarkNote =
+    "\"(beyond band)\": the maximum holds content above the probe's resolved band (Hz, beside "
+    "the resolved maximum) and is not a verified result.";
+/// What the report says once about accelerations and their bands.
+const char* const kBandNote =
+    "Acceleration: the headline value is the maximum after a zero-phase low-pass at the probe's "
+    "resolved band (the band in Hz beside it), where mesh and model reduction are verified. "
+    "Unfiltered, 50 Hz and 100 Hz maxima marked \"(beyond band)\" hold content above that band "
+    "and are not verified results.";
+
+// ---- tables -------------------------------------------------------------------------------
+
+// A table written both as CSV and as Markdown. A column listed in `flagColumns` holds the
+// beyond-band flag ("true"/"false"/blank) of the column before it: its own column in the CSV;
+// in Markdown folded into that column as kBeyondMark.
 struct Table {
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
+    std::set<size_t> flagColumns;
+    std::string note; ///< a line under the Markdown table
+
     void write(const std::string& base, const std::string& title) const {
         std::ostringstream csv;
         for (size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
@@ -86,21 +148,50 @@ struct Table {
         writeFileAtomically(base + ".csv", csv.str());
         writeFileAtomically(base + ".md", markdown(title));
     }
+    std::string markdownRow(const std::vector<std::string>& r) const {
+        std::ostringstream md;
+        md << '|';
+        for (size_t i = 0; i < r.size(); ++i) {
+            if (flagColumns.count(i)) continue;
+            const bool marked = flagColumns.count(i + 1) && i + 1 < r.size() && r[i + 1] == "true";
+            md << ' ' << r[i] << (marked ? kBeyondMark : "") << " |";
+        }
+        return md.str() + '\n';
+    }
     std::string markdown(const std::string& title) const {
         std::ostringstream md;
-        md << "### " << title << "\n\n|";
-        for (const auto& h : header) md << ' ' << h << " |";
-        md << "\n|";
-        for (size_t i = 0; i < header.size(); ++i) md << "---|";
+        md << "### " << title << "\n\n" << markdownRow(header) << '|';
+        for (size_t i = 0; i < header.size(); ++i)
+            if (!flagColumns.count(i)) md << "---|";
         md << '\n';
-        for (const auto& r : rows) {
-            md << '|';
-            for (const auto& v : r) md << ' ' << v << " |";
-            md << '\n';
-        }
+        for (const auto& r : rows) md << markdownRow(r);
+        if (!note.empty()) md << '\n' << note << '\n';
         return md.str();
     }
 };
+
+/// Columns of an acceleration: the resolved maximum and its band, then every fixed-band
+/// maximum with its beyond-band flag; names "<prefix>acceleration_resolved_m_s2",
+/// "<prefix>resolved_band_Hz", "<prefix>acceleration_<band>_m_s2", "…_beyond_band".
+void addAccelerationHeader(Table& t, const std::string& prefix) {
+    t.header.push_back(prefix + "acceleration_resolved_m_s2");
+    t.header.push_back(prefix + "resolved_band_Hz");
+    for (const FixedBand& b : kFixedBands) {
+        t.header.push_back(prefix + "acceleration_" + b.name + "_m_s2");
+        t.header.push_back(prefix + "acceleration_" + b.name + "_beyond_band");
+        t.flagColumns.insert(t.header.size() - 1);
+    }
+}
+
+/// The cells of addAccelerationHeader's columns; blank without a cell.
+void addAccelerationCells(std::vector<std::string>& row, const Cell* cell) {
+    row.push_back(cell ? num(cell->azResolvedMs2) : "");
+    row.push_back(cell ? bandText(cell->bandHz) : "");
+    for (const FixedBand& b : kFixedBands) {
+        row.push_back(cell ? num(cell->*b.value) : "");
+        row.push_back(cell && std::isfinite(cell->*b.value) ? beyondFlag(b.cutoffHz, cell->bandHz) : "");
+    }
+}
 
 const Cell* find(const Collected& c, double load, double speed, double lat, double depth) {
     auto it = c.cells.find(Key{load, speed, lat, depth});
@@ -163,8 +254,60 @@ constexpr double kCentreline = 0.0; ///< lateral position of the centreline prob
 /// The depths (m) of the speed-sweep and coefficient tables: those the study tabulates.
 const std::vector<double> kKeyDepths = {0.0, 0.7, 3.0, 6.0, 9.0};
 
-// Table 3-like: depth profile at the fastest speed, one column triple per axle load, one table
-// per lateral position; the centreline's also goes into the report.
+std::string placeName(double lat) { return lat == kCentreline ? "centreline" : "lateral_" + num(lat, 3) + "m"; }
+std::string placeText(double lat) { return lat == kCentreline ? "centreline" : "lateral " + num(lat, 3) + " m"; }
+
+/// Lowest and highest resolved band (Hz) of the cells with a resolved acceleration at one
+/// probe place, over every axle load and speed; (inf, 0) when none states one.
+std::pair<double, double> bandRange(const Collected& c, double lat, double depth) {
+    std::pair<double, double> range{kInf, 0.0};
+    for (const auto& kv : c.cells) {
+        if (std::get<2>(kv.first) != lat || std::get<3>(kv.first) != depth) continue;
+        const Cell& cell = kv.second;
+        if (!std::isfinite(cell.azResolvedMs2) || !(cell.bandHz > 0)) continue;
+        range.first = std::min(range.first, cell.bandHz);
+        range.second = std::max(range.second, cell.bandHz);
+    }
+    return range;
+}
+
+/// "50 Hz", "6.6–7 Hz" (cases that differ), "" (none).
+std::string bandRangeText(const std::pair<double, double>& r) {
+    if (!(r.second > 0)) return "";
+    return (r.first == r.second ? num(r.first) : num(r.first) + "–" + num(r.second)) + " Hz";
+}
+
+std::string depthRangeText(double from, double to) {
+    return num(from, 3) + (from == to ? "" : "–" + num(to, 3)) + " m";
+}
+
+// The band at each depth, in words: consecutive depths of one band as one range.
+void writeResolvedBands(const ReportInputs& in, std::ostringstream& md) {
+    md << "## Resolved band\n\n" << kBandNote
+       << " The band is the lower of the mesh's limit and the reduction's verified band "
+          "(`resolved_band_Hz` of each probe; docs/track.md \"Resolved band\", docs/reduction.md "
+          "\"Verified band\"). Band per depth:\n\n";
+    const std::vector<double>& depths = in.depths;
+    for (double lat : in.c.laterals) {
+        std::vector<std::string> bands, parts;
+        for (double d : depths) bands.push_back(bandRangeText(bandRange(in.c, lat, d)));
+        for (size_t i = 0, j = 0; i < depths.size(); i = j + 1) {
+            for (j = i; j + 1 < depths.size() && bands[j + 1] == bands[i];) ++j;
+            if (!bands[i].empty()) parts.push_back(bands[i] + " at " + depthRangeText(depths[i], depths[j]));
+        }
+        md << "- " << placeText(lat) << ": ";
+        for (size_t i = 0; i < parts.size(); ++i) md << (i ? "; " : "") << parts[i];
+        md << (parts.empty() ? "no probe states a resolved band; no acceleration here is a verified result" : "")
+           << ".\n";
+    }
+    md << "\nStress values are unfiltered maxima, dominated by the quasi-static response that the "
+          "reduction reproduces exactly (docs/reduction.md \"Bounds — status\": the static response to "
+          "round-off; peak σzz under a moving load within 2 % on the meshed test track); their "
+          "dynamic content above the resolved band is not verified.\n\n";
+}
+
+// Table 3-like: depth profile at the fastest speed, per axle load the stress and the
+// acceleration columns; one table per lateral position; the centreline's also goes into the report.
 void writeDepthProfiles(const ReportInputs& in, std::ostringstream& md) {
     const Collected& c = in.c;
     for (double lat : c.laterals) {
@@ -172,45 +315,64 @@ void writeDepthProfiles(const ReportInputs& in, std::ostringstream& md) {
         t.header = {"depth_m"};
         for (double load : c.loads) {
             t.header.push_back(num(load) + "t_stress_kPa");
-            t.header.push_back(num(load) + "t_acceleration_m_s2");
-            t.header.push_back(num(load) + "t_acceleration_100Hz_m_s2");
+            addAccelerationHeader(t, num(load) + "t_");
         }
         for (double d : in.depths) {
             std::vector<std::string> row{num(d, 3)};
             for (double load : c.loads) {
                 const Cell* cell = find(c, load, in.fastest, lat, d);
                 row.push_back(cell ? num(cell->sigmaKPa) : "");
-                row.push_back(cell ? num(cell->azMs2) : "");
-                row.push_back(cell ? num(cell->azLowPassMs2) : "");
+                addAccelerationCells(row, cell);
             }
             t.rows.push_back(row);
         }
-        const std::string where = lat == 0 ? "centreline" : "lateral_" + num(lat, 3) + "m";
-        t.write((in.tables / ("depth_profile_" + num(in.fastest) + "kmh_" + where)).string(),
-                "Maxima versus depth at " + num(in.fastest) + " km/h (" + where + ")");
-        if (lat == kCentreline)
-            md << t.markdown("Maxima versus depth at " + num(in.fastest) + " km/h (centreline)") << '\n';
+        t.note = kBeyondMarkNote;
+        const std::string title = "Maxima versus depth at " + num(in.fastest) + " km/h (" + placeName(lat) + ")";
+        t.write((in.tables / ("depth_profile_" + num(in.fastest) + "kmh_" + placeName(lat))).string(), title);
+        if (lat == kCentreline) md << t.markdown(title) << '\n';
     }
 }
 
-// Tables 4–7-like: per axle load, quantity × depth × speed (centreline).
-void writeSpeedSweeps(const ReportInputs& in, std::ostringstream& md) {
+/// One row of the speed sweep: a quantity at one depth over every speed. `cutoffHz` is the
+/// band of a fixed-band acceleration, NaN for the resolved one, unused for stress.
+std::vector<std::string> speedSweepRow(const ReportInputs& in, double load, const std::string& quantity,
+                                       double depth, double Cell::*value, double cutoffHz) {
     const Collected& c = in.c;
-    for (double load : c.loads) {
-        Table t;
-        t.header = {"quantity", "depth_m"};
-        for (double v : c.speeds) t.header.push_back("v" + num(v));
-        for (const char* q : {"acceleration", "stress"}) {
-            for (double d : kKeyDepths) {
-                std::vector<std::string> row{q, num(d, 2)};
-                for (double v : c.speeds) {
-                    const Cell* cell = find(c, load, v, kCentreline, d);
-                    const bool acc = std::string(q) == "acceleration";
-                    row.push_back(!cell || (acc && v == in.reference) ? "" : num(acc ? cell->azMs2 : cell->sigmaKPa));
-                }
-                t.rows.push_back(row);
-            }
-        }
+    const bool acc = quantity != "stress";
+    double band = kInf;
+    std::vector<std::string> values;
+    for (double v : c.speeds) {
+        const Cell* cell = find(c, load, v, kCentreline, depth);
+        const bool shown = cell && !(acc && v == in.reference); // the static reference has no az
+        if (shown && acc && std::isfinite(cell->*value)) band = std::min(band, cell->bandHz);
+        values.push_back(shown ? num(cell->*value) : "");
+    }
+    const std::string flag = !acc ? "" : beyondFlag(std::isnan(cutoffHz) ? band : cutoffHz, band);
+    std::vector<std::string> row{quantity, flag, num(depth, 2), acc ? bandText(band) : ""};
+    row.insert(row.end(), values.begin(), values.end());
+    return row;
+}
+
+// Tables 4–7-like: per axle load, quantity × depth × speed (centreline); the resolved
+// acceleration first, then the fixed-band ones flagged where they reach beyond the band.
+Table speedSweepTable(const ReportInputs& in, double load) {
+    Table t;
+    t.header = {"quantity", "beyond_band", "depth_m", "resolved_band_Hz"};
+    t.flagColumns = {1};
+    for (double v : in.c.speeds) t.header.push_back("v" + num(v));
+    for (double d : kKeyDepths)
+        t.rows.push_back(speedSweepRow(in, load, "acceleration_resolved", d, &Cell::azResolvedMs2, NAN));
+    for (const FixedBand& b : kFixedBands)
+        for (double d : kKeyDepths)
+            t.rows.push_back(speedSweepRow(in, load, std::string("acceleration_") + b.name, d, b.value, b.cutoffHz));
+    for (double d : kKeyDepths) t.rows.push_back(speedSweepRow(in, load, "stress", d, &Cell::sigmaKPa, NAN));
+    t.note = kBeyondMarkNote;
+    return t;
+}
+
+void writeSpeedSweeps(const ReportInputs& in, std::ostringstream& md) {
+    for (double load : in.c.loads) {
+        const Table t = speedSweepTable(in, load);
         t.write((in.tables / ("speed_sweep_" + num(load) + "t")).string(),
                 "Maxima versus speed, " + num(load) + " t (centreline)");
         md << t.markdown("Maxima versus speed, " + num(load) + " t (centreline; stress kPa, acceleration m/s²)") << '\n';
@@ -239,32 +401,54 @@ void writeStressCoefficients(const ReportInputs& in, std::ostringstream& md) {
     md << k.markdown("Dynamic stress coefficient (dynamic / " + num(in.reference) + " km/h stress, centreline)") << '\n';
 }
 
-// 30 t, 100 km/h versus depth beside the study's Table 3 (rows: depth, stress, acceleration).
+/// The comparison's cells of one depth of the study's Table 3 (depth, stress, acceleration).
+std::vector<std::string> compareDepthRow(const ReportInputs& in, const std::vector<std::string>& study) {
+    const double d = std::atof(study[0].c_str());
+    const double s = std::atof(study[1].c_str());
+    const double a = std::atof(study[2].c_str());
+    const Cell* cell = find(in.c, 30.0, 100.0, kCentreline, d);
+    if (!cell) return {study[0], num(s), "", "", num(a), "", "", "", "", ""};
+    return {study[0], num(s), num(cell->sigmaKPa), num(cell->sigmaKPa / s, 3), num(a),
+            num(cell->azResolvedMs2), bandText(cell->bandHz), num(cell->azResolvedMs2 / a, 3),
+            num(cell->azMs2), std::isfinite(cell->azMs2) ? beyondFlag(kInf, cell->bandHz) : ""};
+}
+
+// 30 t, 100 km/h versus depth beside the study's Table 3 (rows: depth, stress, acceleration);
+// the acceleration ratio is that of the resolved maximum.
 void compareDepthProfile(const ReportInputs& in, const std::vector<std::vector<std::string>>& depthRows,
                          std::ostringstream& md) {
     Table t;
-    t.header = {"depth_m", "stress_study_kPa", "stress_trackbed_kPa", "ratio",
-                "acc_study_m_s2", "acc_trackbed_m_s2", "ratio"};
-    for (size_t i = 1; i < depthRows.size(); ++i) {
-        const double d = std::atof(depthRows[i][0].c_str());
-        const double s = std::atof(depthRows[i][1].c_str());
-        const double a = std::atof(depthRows[i][2].c_str());
-        const Cell* cell = find(in.c, 30.0, 100.0, kCentreline, d);
-        t.rows.push_back({depthRows[i][0], num(s), cell ? num(cell->sigmaKPa) : "",
-                          cell ? num(cell->sigmaKPa / s, 3) : "", num(a),
-                          cell ? num(cell->azMs2) : "", cell ? num(cell->azMs2 / a, 3) : ""});
-    }
+    t.header = {"depth_m", "stress_study_kPa", "stress_trackbed_kPa", "stress_ratio", "acc_study_m_s2",
+                "acc_trackbed_resolved_m_s2", "resolved_band_Hz", "acc_resolved_ratio",
+                "acc_trackbed_unfiltered_m_s2", "acc_trackbed_unfiltered_beyond_band"};
+    t.flagColumns = {9};
+    for (size_t i = 1; i < depthRows.size(); ++i) t.rows.push_back(compareDepthRow(in, depthRows[i]));
+    t.note = kBeyondMarkNote;
     t.write((in.tables / "compare_study_depth_30t_100kmh").string(), "30 t, 100 km/h versus depth");
     md << t.markdown("30 t, 100 km/h versus depth (study Table 3)") << '\n';
+}
+
+/// One cell of the study's Table 7 beside ours: stress as computed; acceleration the resolved
+/// maximum with its band, the unfiltered one beside it.
+std::vector<std::string> compareSpeedRow(const Cell* cell, const std::string& q, double d, double v, double study) {
+    const bool stress = q == "stress";
+    const double ours = !cell ? NAN : (stress ? cell->sigmaKPa : cell->azResolvedMs2);
+    std::vector<std::string> row{q, num(d, 2), num(v), num(study), num(ours)};
+    row.push_back(cell && !stress ? bandText(cell->bandHz) : "");
+    row.push_back(std::isfinite(ours) ? num(ours / study, 3) : "");
+    row.push_back(cell && !stress ? num(cell->azMs2) : "");
+    row.push_back(cell && !stress && std::isfinite(cell->azMs2) ? beyondFlag(kInf, cell->bandHz) : "");
+    return row;
 }
 
 // 30 t versus speed beside the study's Table 7 (rows: quantity, depth, one column per speed
 // headed "v<km/h>"), at the speeds this run has.
 void compareSpeedSweep(const ReportInputs& in, const std::vector<std::vector<std::string>>& speedRows,
                        std::ostringstream& md) {
-    const Collected& c = in.c;
     Table t;
-    t.header = {"quantity", "depth_m", "speed_kmh", "study", "trackbed", "ratio"};
+    t.header = {"quantity", "depth_m", "speed_kmh", "study", "trackbed", "resolved_band_Hz", "ratio",
+                "trackbed_unfiltered", "trackbed_unfiltered_beyond_band"};
+    t.flagColumns = {8};
     const auto& head = speedRows[0];
     for (size_t i = 1; i < speedRows.size(); ++i) {
         const std::string q = speedRows[i][0];
@@ -272,16 +456,15 @@ void compareSpeedSweep(const ReportInputs& in, const std::vector<std::vector<std
         for (size_t col = 2; col < head.size() && col < speedRows[i].size(); ++col) {
             if (speedRows[i][col].empty()) continue;
             const double v = std::atof(head[col].c_str() + 1);
-            if (!c.speeds.count(v)) continue;
+            if (!in.c.speeds.count(v)) continue;
             // The static reference run has no acceleration to compare.
             if (q == "acceleration" && v == in.reference) continue;
             const double study = std::atof(speedRows[i][col].c_str());
-            const Cell* cell = find(c, 30.0, v, kCentreline, d);
-            const double ours = !cell ? NAN : (q == "stress" ? cell->sigmaKPa : cell->azMs2);
-            t.rows.push_back({q, num(d, 2), num(v), num(study), num(ours),
-                              std::isfinite(ours) ? num(ours / study, 3) : ""});
+            t.rows.push_back(compareSpeedRow(find(in.c, 30.0, v, kCentreline, d), q, d, v, study));
         }
     }
+    t.note = "trackbed: stress as computed (kPa); acceleration the maximum in the resolved band (m/s²). " +
+             std::string(kBeyondMarkNote);
     t.write((in.tables / "compare_study_speed_30t").string(), "30 t versus speed");
     md << t.markdown("30 t versus speed (study Table 7)") << '\n';
 }
@@ -294,7 +477,9 @@ void writeStudyComparison(const ReportInputs& in, std::ostringstream& md) {
            << refDir.string() << "`.\n\n";
     } else if (in.c.loads.count(30.0)) {
         md << "## 30 t: trackbed beside the study\n\n"
-           << "Ratio = trackbed / study. The study's values: `reference/` (its Tables 3 and 7).\n\n";
+           << "Ratio = trackbed / study. The study's values: `reference/` (its Tables 3 and 7). "
+           << "Accelerations are compared by their maximum in each probe's resolved band (the band "
+              "beside it); the study does not say in which band its maxima are taken.\n\n";
         auto depthRows = readCsv((refDir / "depth_profile_30t_100kmh.csv").string());
         if (!depthRows.empty() && in.c.speeds.count(100.0)) compareDepthProfile(in, depthRows, md);
         auto speedRows = readCsv((refDir / "speed_sweep_30t.csv").string());
@@ -302,32 +487,32 @@ void writeStudyComparison(const ReportInputs& in, std::ostringstream& md) {
     }
 }
 
-// Data files for gnuplot, per axle load (centreline): maxima versus depth at the fastest
-// speed; and versus speed: stress and acceleration at 0 m, the stress coefficient at 0 m,
-// the acceleration at 3 m.
+// Data files for gnuplot, per axle load (centreline): versus depth at the fastest speed
+// (depth, stress, resolved acceleration, resolved band); versus speed (speed, stress at 0 m,
+// resolved acceleration at 0 m, stress coefficient at 0 m, resolved acceleration at 3 m).
 void writePlotData(const ReportInputs& in) {
     const Collected& c = in.c;
     for (double load : c.loads) {
         std::ostringstream dp, sp;
         for (double d : in.depths) {
             const Cell* cell = find(c, load, in.fastest, kCentreline, d);
-            if (cell) dp << d << ',' << cell->sigmaKPa << ',' << cell->azMs2 << '\n';
+            if (cell) dp << d << ',' << cell->sigmaKPa << ',' << cell->azResolvedMs2 << ',' << cell->bandHz << '\n';
         }
         const Cell* ref0 = find(c, load, in.reference, kCentreline, 0.0);
         for (double v : c.speeds) {
             const Cell* cell = find(c, load, v, kCentreline, 0.0);
             const Cell* cell3 = find(c, load, v, kCentreline, 3.0);
             if (cell)
-                sp << v << ',' << cell->sigmaKPa << ',' << cell->azMs2 << ','
+                sp << v << ',' << cell->sigmaKPa << ',' << cell->azResolvedMs2 << ','
                    << (ref0 && ref0->sigmaKPa > 0 ? cell->sigmaKPa / ref0->sigmaKPa : NAN) << ','
-                   << (cell3 ? cell3->azMs2 : NAN) << '\n';
+                   << (cell3 ? cell3->azResolvedMs2 : NAN) << '\n';
         }
         writeFileAtomically((in.plots / ("depth_" + num(load) + "t.dat")).string(), dp.str());
         writeFileAtomically((in.plots / ("speed_" + num(load) + "t.dat")).string(), sp.str());
     }
 }
 
-// A gnuplot `plot` command with one line per axle load from the files <prefix><load>t.dat.
+// A gnuplot `plot` command (no line end) with one line per axle load from <prefix><load>t.dat.
 std::string plotLinesPerLoad(const ReportInputs& in, const std::string& prefix, int col,
                              const std::string& extra = "") {
     std::ostringstream s;
@@ -337,28 +522,37 @@ std::string plotLinesPerLoad(const ReportInputs& in, const std::string& prefix, 
           << "' using " << extra << col << " with linespoints title '" << num(load) << " t'";
         first = false;
     }
-    return s.str() + "\n";
+    return s.str();
+}
+
+// Resolved accelerations versus depth, the band (top axis) beside them.
+std::string accelerationVersusDepthScript(const ReportInputs& in) {
+    const std::string bands = (in.plots / ("depth_" + num(*in.c.loads.rbegin()) + "t.dat")).string();
+    return "set xlabel 'max vertical acceleration, low-passed at the resolved band (m/s^2)'\n"
+           "set x2label 'resolved band (Hz)'\nset x2tics\nset xtics nomirror\n"
+           "set ylabel 'depth (m)'\nset yrange [*:*] reverse\n" +
+           plotLinesPerLoad(in, "depth_", 1, "3:") + ", '" + bands +
+           "' using 4:1 axes x2y1 with linespoints dt 2 lc rgb 'gray' title 'resolved band (top axis)'\n";
 }
 
 void plotMaxima(const ReportInputs& in) {
     const std::string plots = in.plots.string();
     plot(plots, "stress_vs_depth",
          "set xlabel 'max vertical stress (kPa)'\nset ylabel 'depth below bedding surface (m)'\n"
-         "set yrange [*:*] reverse\n" + plotLinesPerLoad(in, "depth_", 1, "2:"));
-    plot(plots, "acceleration_vs_depth",
-         "set xlabel 'max vertical acceleration (m/s^2)'\nset ylabel 'depth (m)'\nset yrange [*:*] reverse\n" +
-             plotLinesPerLoad(in, "depth_", 1, "3:"));
+         "set yrange [*:*] reverse\n" + plotLinesPerLoad(in, "depth_", 1, "2:") + "\n");
+    plot(plots, "acceleration_vs_depth", accelerationVersusDepthScript(in));
     plot(plots, "stress_vs_speed",
          "set xlabel 'speed (km/h)'\nset ylabel 'max stress at bedding surface (kPa)'\n" +
-             plotLinesPerLoad(in, "speed_", 2, "1:"));
+             plotLinesPerLoad(in, "speed_", 2, "1:") + "\n");
+    const std::string band0 = bandRangeText(bandRange(in.c, kCentreline, 0.0));
     plot(plots, "acceleration_vs_speed",
-         "set xlabel 'speed (km/h)'\nset ylabel 'max acceleration at bedding surface (m/s^2)'\n" +
-             plotLinesPerLoad(in, "speed_", 3, "1:"));
+         "set xlabel 'speed (km/h)'\nset ylabel 'max acceleration at bedding surface (m/s^2)'\n"
+         "set title 'low-passed at the resolved band" + (band0.empty() ? "" : " (" + band0 + ")") + "'\n" +
+             plotLinesPerLoad(in, "speed_", 3, "1:") + "\n");
     plot(plots, "coefficient_vs_speed",
          "set xlabel 'speed (km/h)'\nset ylabel 'dynamic stress coefficient (0 m)'\n" +
-             plotLinesPerLoad(in, "speed_", 4, "1:"));
+             plotLinesPerLoad(in, "speed_", 4, "1:") + "\n");
 }
-
 // Coefficient versus depth, heaviest load, every dynamic speed.
 void plotCoefficientVersusDepth(const ReportInputs& in) {
     const Collected& c = in.c;
@@ -408,7 +602,8 @@ void plotHistories(const ReportInputs& in) {
         std::ostringstream s;
         s << "set xlabel 'time (s)'\nset ylabel '"
           << (stress ? "vertical stress, compression positive (kPa)" : "vertical acceleration (m/s^2)")
-          << "'\nset title '" << num(heaviest) << " t, " << num(in.fastest) << " km/h, centreline'\n";
+          << "'\nset title '" << num(heaviest) << " t, " << num(in.fastest) << " km/h, centreline"
+          << (stress ? "" : "; unfiltered, beyond the resolved band") << "'\n";
         bool any = false;
         for (double d : {0.0, 0.7, 3.0, 9.0}) {
             const std::string want = historyColumn(ProbeSpec{d, 0.0, -1.0, ""}, q);
@@ -423,7 +618,6 @@ void plotHistories(const ReportInputs& in) {
             plot(in.plots.string(), stress ? "history_sigma_zz_kPa" : "history_az_m_s2", s.str() + "\n");
     }
 }
-
 } // namespace
 
 void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>& results,
@@ -442,6 +636,7 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
     md << "# Heavy-haul subgrade study — trackbed results\n\n"
        << "Maxima under the track centreline (lateral 0 m) unless stated; mean over seeds. "
        << "Static reference: " << num(in.reference) << " km/h (no irregularity).\n\n";
+    writeResolvedBands(in, md);
     writeDepthProfiles(in, md);
     writeSpeedSweeps(in, md);
     writeStressCoefficients(in, md);
