@@ -6,6 +6,11 @@
 // TRACKBED_TEST_STUDY_REFERENCE names. tests/unit/plugin/out_of_tree_test.cmake sets both to
 // an installed tree whose table it has replaced by made-up values, so that only a plugin
 // reading its installed tables (not the source tree's) passes.
+//
+// The resolved band: made-up cases whose every acceleration maximum (resolved, unfiltered,
+// 50 Hz, 100 Hz) and band differ, so a swapped or missing column changes what a named column
+// holds; the tables must carry the resolved maximum, its band beside it, and flag the
+// fixed-band maxima that reach beyond the band.
 #include "framework/api/scenario.h"
 #include "framework/plugin/plugin_host.h"
 
@@ -51,6 +56,70 @@ std::vector<std::string> firstDataRow(const fs::path& path) {
     return {};
 }
 
+// A CSV (comment lines start with '#') as its header and rows.
+struct CsvTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+
+    size_t column(const std::string& name) const {
+        for (size_t i = 0; i < header.size(); ++i)
+            if (header[i] == name) return i;
+        ADD_FAILURE() << "no column " << name;
+        return header.size();
+    }
+    /// The cell in `name` of the first row whose `keyColumns` hold `keys`; "<missing>" if none.
+    std::string cell(const std::vector<std::string>& keyColumns, const std::vector<std::string>& keys,
+                     const std::string& name) const {
+        const size_t c = column(name);
+        for (const auto& r : rows) {
+            bool match = true;
+            for (size_t k = 0; k < keys.size(); ++k) {
+                const size_t kc = column(keyColumns[k]);
+                match = match && kc < r.size() && r[kc] == keys[k];
+            }
+            if (match) return c < r.size() ? r[c] : "<missing>";
+        }
+        ADD_FAILURE() << "no row with " << keys[0];
+        return "<missing>";
+    }
+};
+
+CsvTable readCsvTable(const fs::path& path) {
+    CsvTable t;
+    std::ifstream in(path);
+    EXPECT_TRUE(in.good()) << path;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::istringstream ls(line);
+        for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+        if (line.back() == ',') cells.push_back("");
+        if (t.header.empty())
+            t.header = cells;
+        else
+            t.rows.push_back(cells);
+    }
+    return t;
+}
+
+double number(const std::string& text) {
+    try {
+        return std::stod(text);
+    } catch (const std::exception&) {
+        ADD_FAILURE() << "not a number: '" << text << "'";
+        return NAN;
+    }
+}
+
+// The heavy-haul-study plugin, from the build tree or TRACKBED_TEST_STUDY_PLUGIN_DIR.
+std::unique_ptr<Scenario> loadStudy(PluginHost& host) {
+    const char* dirOverride = std::getenv("TRACKBED_TEST_STUDY_PLUGIN_DIR");
+    const std::string pluginDir = dirOverride != nullptr ? dirOverride : STUDY_PLUGIN_DIR;
+    host.loadAll({SearchDir{pluginDir, "test", true}});
+    return host.registry().makeScenario("heavy-haul-study");
+}
+
 CaseResult finishedCase(double speedKmh, double depth, double sigmaKPa) {
     CaseResult r;
     r.ok = true;
@@ -69,11 +138,8 @@ CaseResult finishedCase(double speedKmh, double depth, double sigmaKPa) {
 } // namespace
 
 TEST(HeavyHaulStudyReport, FindsTheStudysTablesBesideThePlugin) {
-    const char* dirOverride = std::getenv("TRACKBED_TEST_STUDY_PLUGIN_DIR");
-    const std::string pluginDir = dirOverride != nullptr ? dirOverride : STUDY_PLUGIN_DIR;
     PluginHost host;
-    host.loadAll({SearchDir{pluginDir, "test", true}});
-    std::unique_ptr<Scenario> study = host.registry().makeScenario("heavy-haul-study");
+    std::unique_ptr<Scenario> study = loadStudy(host);
     ParameterSet params(study->parameters());
 
     const char* tableOverride = std::getenv("TRACKBED_TEST_STUDY_REFERENCE");
@@ -102,4 +168,133 @@ TEST(HeavyHaulStudyReport, FindsTheStudysTablesBesideThePlugin) {
     // The report prints 4 significant digits: the study's value to half a unit of the 4th.
     EXPECT_NEAR(std::stod(row[1]), studyStress, 5e-4 * std::abs(studyStress));
     EXPECT_NEAR(std::stod(row[2]), 40.0, 1e-9);
+}
+
+namespace {
+
+ProbeResult probeAt(double depth, double sigmaKPa, double az, double az50, double az100, double resolved,
+                    double bandHz) {
+    ProbeResult p;
+    p.probe.depth = depth;
+    p.probe.lateral = 0.0;
+    p.maxSigmaZZ = 1e3 * sigmaKPa;
+    p.maxAz = az;
+    if (std::isfinite(az50)) p.maxAzLowPass = {{100.0, az100}, {50.0, az50}};
+    p.maxAzResolved = resolved;
+    p.resolvedBandHz = bandHz;
+    return p;
+}
+
+CaseResult caseWith(double speedKmh, std::vector<ProbeResult> probes) {
+    CaseResult r;
+    r.ok = true;
+    r.folder = "/nonexistent/case-folder";
+    r.summary.axleLoadT = 30;
+    r.summary.speedKmh = speedKmh;
+    r.summary.probes = std::move(probes);
+    return r;
+}
+
+std::vector<std::string> markdownLines(const fs::path& path) {
+    std::vector<std::string> lines;
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+bool hasLine(const std::vector<std::string>& lines, const std::string& line) {
+    for (const auto& l : lines)
+        if (l == line) return true;
+    return false;
+}
+
+} // namespace
+
+TEST(HeavyHaulStudyReport, ResolvedMaximumWithItsBandAndBeyondBandMarked) {
+    PluginHost host;
+    std::unique_ptr<Scenario> study = loadStudy(host);
+    ParameterSet params(study->parameters());
+    const char* tableOverride = std::getenv("TRACKBED_TEST_STUDY_REFERENCE");
+    const fs::path studyTable =
+        tableOverride != nullptr
+            ? fs::path(tableOverride)
+            : fs::path(TRACKBED_SOURCE_DIR) / "scenarios/heavy-haul-study/reference/depth_profile_30t_100kmh.csv";
+    const std::string studyDepth = firstDataRow(studyTable).at(0); // the study's first depth, 0.00
+    const double d0 = std::stod(studyDepth);
+    ASSERT_EQ(d0, 0.0) << studyTable;
+
+    // 0 m: band 50 Hz, so the 50 Hz maximum is inside it and the 100 Hz and unfiltered ones
+    // beyond; 3 m: band 6.6 Hz, every fixed band beyond. The 5 km/h reference is quasi-static:
+    // a band but no resolved maximum.
+    const fs::path out = fs::path(TRACKBED_BINARY_DIR) / "tests/unit/scenarios" /
+                         (tableOverride != nullptr ? "study_report_band_installed" : "study_report_band");
+    fs::remove_all(out);
+    fs::create_directories(out);
+    study->report(params,
+                  {caseWith(5, {probeAt(d0, 20, 0, NAN, NAN, NAN, 50), probeAt(3, 8, 0, NAN, NAN, NAN, 6.6)}),
+                   caseWith(100, {probeAt(d0, 40, 4.0, 1.5, 2.0, 1.2, 50), probeAt(3, 15, 1.3, 0.5, 0.9, 0.08, 6.6)})},
+                  out.string());
+    const fs::path tables = out / "tables";
+    // Values are printed with 4 significant digits: within half a unit of the 4th (5e-4
+    // relative); ratios with 3 (5e-3 relative).
+    const auto near4 = [](const std::string& text, double want) { EXPECT_NEAR(number(text), want, 5e-4 * want) << text; };
+
+    // Depth profile: the resolved maximum, its band in the next column, the flags.
+    const CsvTable depth = readCsvTable(tables / "depth_profile_100kmh_centreline.csv");
+    EXPECT_EQ(depth.column("30t_resolved_band_Hz"), depth.column("30t_acceleration_resolved_m_s2") + 1);
+    const auto at = [&](const std::string& d, const std::string& col) { return depth.cell({"depth_m"}, {d}, col); };
+    near4(at("0", "30t_acceleration_resolved_m_s2"), 1.2);
+    near4(at("0", "30t_resolved_band_Hz"), 50);
+    near4(at("0", "30t_acceleration_unfiltered_m_s2"), 4.0);
+    near4(at("0", "30t_acceleration_50Hz_m_s2"), 1.5);
+    near4(at("0", "30t_acceleration_100Hz_m_s2"), 2.0);
+    EXPECT_EQ(at("0", "30t_acceleration_unfiltered_beyond_band"), "true");
+    EXPECT_EQ(at("0", "30t_acceleration_50Hz_beyond_band"), "false");
+    EXPECT_EQ(at("0", "30t_acceleration_100Hz_beyond_band"), "true");
+    near4(at("3", "30t_acceleration_resolved_m_s2"), 0.08);
+    near4(at("3", "30t_resolved_band_Hz"), 6.6);
+    EXPECT_EQ(at("3", "30t_acceleration_50Hz_beyond_band"), "true");
+    near4(at("3", "30t_stress_kPa"), 15);
+    // … and in Markdown the flags as marks on the values they flag.
+    const auto md = markdownLines(tables / "depth_profile_100kmh_centreline.md");
+    EXPECT_TRUE(hasLine(md, "| 0 | 40 | 1.2 | 50 | 4 (beyond band) | 1.5 | 2 (beyond band) |"));
+    EXPECT_TRUE(hasLine(md, "| 3 | 15 | 0.08 | 6.6 | 1.3 (beyond band) | 0.5 (beyond band) | 0.9 (beyond band) |"));
+
+    // Speed sweep: one row per quantity and depth, the band and the flag per row.
+    const CsvTable sweep = readCsvTable(tables / "speed_sweep_30t.csv");
+    const auto row = [&](const std::string& q, const std::string& d, const std::string& col) {
+        return sweep.cell({"quantity", "depth_m"}, {q, d}, col);
+    };
+    near4(row("acceleration_resolved", "3", "v100"), 0.08);
+    near4(row("acceleration_resolved", "3", "resolved_band_Hz"), 6.6);
+    EXPECT_EQ(row("acceleration_resolved", "3", "beyond_band"), "false");
+    EXPECT_EQ(row("acceleration_resolved", "3", "v5"), ""); // the quasi-static reference
+    near4(row("acceleration_unfiltered", "0", "v100"), 4.0);
+    EXPECT_EQ(row("acceleration_unfiltered", "0", "beyond_band"), "true");
+    EXPECT_EQ(row("acceleration_50Hz", "0", "beyond_band"), "false");
+    EXPECT_EQ(row("acceleration_50Hz", "3", "beyond_band"), "true");
+    near4(row("acceleration_100Hz", "3", "v100"), 0.9);
+    near4(row("stress", "3", "v5"), 8);
+
+    // Beside the study: the resolved maximum, its band, the ratio of the resolved maximum.
+    const CsvTable byDepth = readCsvTable(tables / "compare_study_depth_30t_100kmh.csv");
+    const auto cmp = [&](const std::string& col) { return byDepth.cell({"depth_m"}, {studyDepth}, col); };
+    near4(cmp("acc_trackbed_resolved_m_s2"), 1.2);
+    near4(cmp("resolved_band_Hz"), 50);
+    const double studyAcc = number(cmp("acc_study_m_s2"));
+    EXPECT_NEAR(number(cmp("acc_resolved_ratio")), 1.2 / studyAcc, 5e-3 * 1.2 / studyAcc);
+    near4(cmp("acc_trackbed_unfiltered_m_s2"), 4.0);
+    EXPECT_EQ(cmp("acc_trackbed_unfiltered_beyond_band"), "true");
+    const CsvTable bySpeed = readCsvTable(tables / "compare_study_speed_30t.csv");
+    const auto spd = [&](const std::string& col) {
+        return bySpeed.cell({"quantity", "depth_m", "speed_kmh"}, {"acceleration", "3", "100"}, col);
+    };
+    near4(spd("trackbed"), 0.08);
+    near4(spd("resolved_band_Hz"), 6.6);
+    near4(spd("trackbed_unfiltered"), 1.3);
+    EXPECT_EQ(spd("trackbed_unfiltered_beyond_band"), "true");
+
+    // The report says the band at each depth.
+    const std::string report = readText(out / "report.md");
+    EXPECT_NE(report.find("- centreline: 50 Hz at 0 m; 6.6 Hz at 3 m."), std::string::npos) << report;
 }
