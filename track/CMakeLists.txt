@@ -22,6 +22,7 @@ set(TRACKBED_MODEL_CODE_SOURCES
   track/probe_recovery.cpp track/probe_recovery.h
   track/model_reduction.cpp track/model_reduction.h
   track/sparse_solver.cpp track/sparse_solver.h
+  track/refined_solve.cpp track/refined_solve.h
   track/reduced_model.h
   track/reduced_model_cache.cpp track/reduced_model_cache.h
   track/model_definition.cpp track/model_definition.h

@@ -3,6 +3,7 @@
 
 #include "common/input_error.h"
 #include "track/model_definition.h"
+#include "track/refined_solve.h"
 #include "track/sparse_solver.h"
 
 #include <Eigen/Eigenvalues>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -98,19 +100,18 @@ void assignTallProduct(Dst&& dst, const Eigen::MatrixXd& A, const Eigen::MatrixX
     }
 }
 
-// M-orthogonalises R against span(X0) (Gram G0 = X0ᵀ M X0, factor given) and against the
-// M-orthonormal blocks Z, one classical Gram–Schmidt pass. Each column is projected on its
-// own, so the work goes chunk by chunk of columns (temporaries n × chunkColumns).
-void orthogonalise(const SparseMatrix& M, const Eigen::MatrixXd& X0,
-                   const Eigen::LLT<Eigen::MatrixXd>& g0Factor,
+// M-orthogonalises R against the M-orthonormal static block Q0 and the M-orthonormal blocks
+// Z, one classical Gram–Schmidt pass. Each column is projected on its own, so the work goes
+// chunk by chunk of columns (temporaries n × chunkColumns).
+void orthogonalise(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
                    const std::vector<Eigen::MatrixXd>& Z, Eigen::MatrixXd& R) {
     Eigen::MatrixXd MR;
     for (Eigen::Index c0 = 0; c0 < R.cols(); c0 += chunkColumns) {
         const Eigen::Index k = std::min(chunkColumns, R.cols() - c0);
         auto Rc = R.middleCols(c0, k);
         MR.noalias() = M * Rc;
-        const Eigen::MatrixXd cx = g0Factor.solve(X0.transpose() * MR);
-        subtractTallProduct(Rc, X0, cx);
+        const Eigen::MatrixXd cx = Q0.transpose() * MR;
+        subtractTallProduct(Rc, Q0, cx);
         for (const Eigen::MatrixXd& z : Z) {
             const Eigen::MatrixXd c = z.transpose() * MR;
             subtractTallProduct(Rc, z, c);
@@ -129,6 +130,42 @@ void multiplyInPlace(Eigen::MatrixXd& R, const Eigen::MatrixXd& W) {
         R.block(r0, 0, h, k) = rows;
     }
     R.conservativeResize(Eigen::NoChange, k);
+}
+
+// The upper Cholesky factor U of the mass Gram of X (XᵀMX = UᵀU), for Cholesky-QR.
+Eigen::LLT<Eigen::MatrixXd> massGramFactor(const SparseMatrix& M, const Eigen::MatrixXd& X) {
+    Eigen::LLT<Eigen::MatrixXd> chol(symmetric(gram(M, X, X)));
+    if (chol.info() != Eigen::Success)
+        throw NumericalError("reduceModel: the static responses to rail-node loads are "
+                             "numerically dependent (mass Gram not positive definite)");
+    return chol;
+}
+
+// How many of the coordinates (ω² increasing) are dynamic: those up to the widest gap between
+// neighbouring Ritz frequencies f_i < f_{i+1} (widest by ratio) whose lower end lies in
+// [(1 − window) f_c, f_c]; if no Ritz frequency lies there, all up to f_c (that gap then spans
+// the whole window). The Ritz values move with the round-off of the build; a split at f_c itself
+// would move a coordinate lying close to f_c from one side to the other, a split in the widest
+// gap moves only if round-off closes that gap (docs/reduction.md, "Reproducibility").
+int dynamicCoordinateCount(const Eigen::VectorXd& omegaSquared, double cutoffHz, double window) {
+    if (!(window >= 0.0 && window < 1.0))
+        throw NumericalError("reduceModel: cut-off gap window " + formatValue(window) +
+                             "; expected a fraction in [0, 1)");
+    const double top = std::pow(2.0 * M_PI * cutoffHz, 2);
+    const double bottom = std::pow(2.0 * M_PI * cutoffHz * (1.0 - window), 2);
+    const double* w = omegaSquared.data();
+    const int m = static_cast<int>(omegaSquared.size());
+    const int plain = static_cast<int>(std::upper_bound(w, w + m, top) - w);
+    int best = plain;
+    double widest = 0.0;
+    for (int i = plain - 1; i >= 0 && w[i] >= bottom; --i) {
+        const double ratio = i + 1 < m ? w[i + 1] / w[i] : std::numeric_limits<double>::infinity();
+        if (ratio > widest) {
+            widest = ratio;
+            best = i + 1;
+        }
+    }
+    return best;
 }
 
 // The DOFs where a sparse matrix has entries (its column support).
@@ -150,6 +187,7 @@ std::string ReductionSettings::describe() const {
     s.precision(17);
     s << "krylovBlocks=" << krylovBlocks << "\nkrylovBlockSize=" << krylovBlockSize
       << "\ndeflationTolerance=" << deflationTolerance << "\ndynamicCutoffHz=" << dynamicCutoffHz
+      << "\ncutoffGapWindow=" << cutoffGapWindow
       << "\nshiftFrequenciesHz=";
     for (double f : shiftFrequenciesHz) s << f << " ";
     s << "\n";
@@ -168,7 +206,8 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     const std::vector<int> loaded = railLoadDofs(full);
     const Eigen::Index m0 = static_cast<Eigen::Index>(loaded.size());
 
-    // 1. Static block X0 = K⁻¹ F, F = unit loads on the rail-node DOFs.
+    // 1. Static block X0 = K⁻¹ F, F = unit loads on the rail-node DOFs, each solve refined
+    //    (track/refined_solve.h).
     auto t0 = Clock::now();
     SparseCholesky kFactor;
     kFactor.factorize(full.stiffness);
@@ -182,28 +221,64 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
             const Eigen::Index k = std::min(chunkColumns, m0 - c0);
             F.setZero(n, k);
             for (Eigen::Index j = 0; j < k; ++j) F(loaded[c0 + j], j) = 1.0;
-            kFactor.solveInto(F, Xc);
+            stats.refinementSteps += solveRefined(kFactor, full.stiffness, F, Xc);
             X0.middleCols(c0, k) = Xc;
         }
     }
-    // Full-order static flexibility at the rail DOFs: G_F = Fᵀ K⁻¹ F (exact, symmetric).
+    // Full-order static flexibility at the rail DOFs, G_F = Fᵀ K⁻¹ F (exact, symmetric), and
+    // the full-order static probe response to each unit rail-node load.
     const Eigen::MatrixXd railFlexibility = symmetric(selectRows(X0, loaded));
+    const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
+    SparseMatrix uzRecovery;
+    Eigen::MatrixXd probeStaticStress, probeStaticUz;
+    if (probes > 0) {
+        // The uz rows of the probe displacement matrix (rows 3p + 2).
+        SparseMatrix pick(probes, full.probeDisplacement.rows());
+        for (Eigen::Index p = 0; p < probes; ++p) pick.insert(p, 3 * p + 2) = 1.0;
+        uzRecovery = pick * full.probeDisplacement;
+        probeStaticStress = full.probeStressZZ * X0;
+        probeStaticUz = uzRecovery * X0;
+    }
+
+    // The basis holds, in place of X0, an M-orthonormal basis of the same span solved for
+    // directly: Q0 = K⁻¹ (F W). The static responses to neighbouring rail-node loads are nearly
+    // parallel (the mass Gram of the unit-M-norm columns has a condition number of order 1e11
+    // on the test tracks), so X0 in double precision fixes its own span only to about 1e-10,
+    // and any combination of its columns (Gram–Schmidt against it, Rayleigh–Ritz with its
+    // Gram) loses as much; the Krylov blocks grown from it amplify that by orders of magnitude
+    // (docs/reduction.md, "Reproducibility"). Q0's columns are solved for one by one, each to
+    // working precision, and are nearly orthogonal, so their span is as accurate as a solve.
+    // W: Cholesky-QR of X0 in the M inner product after scaling its columns to unit M-norm
+    // (Q = X0 D U⁻¹ with (X0 D)ᵀ M (X0 D) = UᵀU); the same W applied to F, solved, and one
+    // more Cholesky-QR pass of the nearly orthonormal result restores orthonormality to
+    // round-off (the pair is CholeskyQR2: Fukaya, Nakatsukasa, Yanagisawa, Yamamoto 2014).
+    Eigen::MatrixXd W;
+    {
+        const Eigen::VectorXd norms = symmetric(gram(full.mass, X0, X0)).diagonal().cwiseSqrt();
+        for (Eigen::Index j = 0; j < m0; ++j) X0.col(j) /= norms[j];
+        W = norms.cwiseInverse().asDiagonal();
+        massGramFactor(full.mass, X0).matrixU().solveInPlace<Eigen::OnTheRight>(W);
+    }
+    {
+        Eigen::MatrixXd FW, Xc;
+        for (Eigen::Index c0 = 0; c0 < m0; c0 += chunkColumns) {
+            const Eigen::Index k = std::min(chunkColumns, m0 - c0);
+            FW.setZero(n, k);
+            for (Eigen::Index i = 0; i < m0; ++i) FW.row(loaded[i]) = W.row(i).segment(c0, k);
+            stats.refinementSteps += solveRefined(kFactor, full.stiffness, FW, Xc);
+            X0.middleCols(c0, k) = Xc;
+        }
+        const Eigen::LLT<Eigen::MatrixXd> chol = massGramFactor(full.mass, X0);
+        chol.matrixU().solveInPlace<Eigen::OnTheRight>(X0);
+        chol.matrixU().solveInPlace<Eigen::OnTheRight>(W);
+    }
+    // K Q0 = F W, so Q0ᵀ K Q0 = (rows of Q0 at the loaded DOFs)ᵀ W: K's projection without a
+    // sparse product (K's largest entries, the fasteners' roll springs, are 1e5 times its
+    // median diagonal entry; in a product they would swamp the soil's share in round-off).
+    const Eigen::MatrixXd K00 = symmetric(selectRows(X0, loaded).transpose() * W);
     stats.staticVectors = static_cast<int>(m0);
     stats.staticSolveSeconds = secondsSince(t0);
-
-    // Scale the static columns to unit M-norm so Grams are well scaled.
     t0 = Clock::now();
-    Eigen::MatrixXd G0 = symmetric(gram(full.mass, X0, X0));
-    const Eigen::VectorXd scale = G0.diagonal().cwiseSqrt().cwiseInverse();
-    for (Eigen::Index j = 0; j < m0; ++j) X0.col(j) *= scale[j];
-    G0 = symmetric(scale.asDiagonal() * G0 * scale.asDiagonal());
-    // X0ᵀ K X0 = Xᵀ F (scaled): K's projection without a sparse product.
-    const Eigen::MatrixXd K00 =
-        symmetric(scale.asDiagonal() * railFlexibility * scale.asDiagonal());
-    const Eigen::LLT<Eigen::MatrixXd> g0Factor(G0);
-    if (g0Factor.info() != Eigen::Success)
-        throw NumericalError("reduceModel: the static responses to rail-node loads are "
-                             "numerically dependent (mass Gram not positive definite)");
 
     // 2. Krylov blocks, at each shift σ_j = (2π f_j)²: X ← (K − σ_j M)⁻¹ M X. Shift 0 is the
     //    classical load-dependent Ritz sequence; shifts inside the band make the basis
@@ -214,7 +289,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     if (shifts.empty()) shifts.push_back(0.0);
     if (settings.krylovBlocks > 0 && settings.krylovBlockSize > 0) {
         // Start: the lowest Ritz vectors of the static block (most of the dynamic content).
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(K00, G0);
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(K00);
         if (ritz0.info() != Eigen::Success)
             throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
         const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, m0);
@@ -272,8 +347,8 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 for (Eigen::Index j = 0; j < R.cols(); ++j) R.col(j) /= norms[j];
                 // Classical Gram–Schmidt twice is enough for orthogonality to round-off
                 // (Giraud, Langou, Rozložník 2005).
-                orthogonalise(full.mass, X0, g0Factor, Z, R);
-                orthogonalise(full.mass, X0, g0Factor, Z, R);
+                orthogonalise(full.mass, X0, Z, R);
+                orthogonalise(full.mass, X0, Z, R);
                 // Principal directions of what is left; drop those below the tolerance.
                 Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(
                     symmetric(gram(full.mass, R, R)));
@@ -292,7 +367,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                 R = Eigen::MatrixXd();
                 // One more pass and a Cholesky-QR: the kept directions were small residuals,
                 // so restore orthogonality and unit M-norm to round-off.
-                orthogonalise(full.mass, X0, g0Factor, Z, Znew);
+                orthogonalise(full.mass, X0, Z, Znew);
                 const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
                 if (zz.info() != Eigen::Success) {
                     // Only round-off was left (the space is exhausted): end this sequence.
@@ -310,9 +385,9 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     stats.krylovSeconds = secondsSince(t0);
     kFactor = SparseCholesky(); // no more solves: release the factor before Rayleigh–Ritz
 
-    // 3. Rayleigh–Ritz on [X0 | Z]. The Z blocks are M-orthonormal and M-orthogonal to X0
-    //    to round-off (above), so the mass matrix is block diagonal [G0, I]; only K needs
-    //    products. The blocks are kept apart (no n × m copy of the basis).
+    // 3. Rayleigh–Ritz on [Q0 | Z]. The basis is M-orthonormal to round-off (above), so the
+    //    projected mass matrix is the identity and only K needs products. The blocks are kept
+    //    apart (no n × m copy of the basis).
     t0 = Clock::now();
     Eigen::Index mz = 0;
     std::vector<Eigen::Index> zOffset;
@@ -321,17 +396,14 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         mz += z.cols();
     }
     const Eigen::Index m = m0 + mz;
-    Eigen::MatrixXd Kr = Eigen::MatrixXd::Zero(m, m), Mr = Eigen::MatrixXd::Zero(m, m);
+    Eigen::MatrixXd Kr = Eigen::MatrixXd::Zero(m, m);
     Kr.topLeftCorner(m0, m0) = K00;
-    Mr.topLeftCorner(m0, m0) = G0;
     if (mz > 0) {
-        Mr.bottomRightCorner(mz, mz).setIdentity();
         Eigen::MatrixXd KZ;
         for (size_t b = 0; b < Z.size(); ++b) {
             const Eigen::MatrixXd& zb = Z[b];
-            // X0ᵀ K Z = (K X0)ᵀ Z = (F · scale)ᵀ Z: rows of Z at the loaded DOFs.
-            Kr.block(0, m0 + zOffset[b], m0, zb.cols()) =
-                scale.asDiagonal() * selectRows(zb, loaded);
+            // Q0ᵀ K Z = (K Q0)ᵀ Z = Wᵀ Fᵀ Z: rows of Z at the loaded DOFs.
+            Kr.block(0, m0 + zOffset[b], m0, zb.cols()) = W.transpose() * selectRows(zb, loaded);
             for (Eigen::Index c0 = 0; c0 < zb.cols(); c0 += chunkColumns) {
                 const Eigen::Index k = std::min(chunkColumns, zb.cols() - c0);
                 KZ.noalias() = full.stiffness * zb.middleCols(c0, k);
@@ -343,17 +415,16 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         Kr = Eigen::MatrixXd(Kr.selfadjointView<Eigen::Upper>());
     }
     Kr = symmetric(Kr);
-    Mr = symmetric(Mr);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Kr, Mr);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Kr);
     if (ritz.info() != Eigen::Success)
         throw NumericalError("reduceModel: final Rayleigh–Ritz (" + std::to_string(m) +
                              " vectors) failed: the basis is numerically dependent");
     const Eigen::VectorXd lambda = ritz.eigenvalues();
-    const Eigen::MatrixXd& Y = ritz.eigenvectors(); // Yᵀ Mr Y = I, Yᵀ Kr Y = diag(λ)
+    const Eigen::MatrixXd& Y = ritz.eigenvectors(); // Yᵀ Y = I, Yᵀ Kr Y = diag(λ)
     if (lambda[0] <= 0.0)
         throw NumericalError("reduceModel: non-positive Ritz value " + formatValue(lambda[0]));
 
-    // Rows of Φ = [X0 | Z] Y at a set of DOFs.
+    // Rows of Φ = [Q0 | Z] Y at a set of DOFs (Q0 is held in X0).
     auto basisRows = [&](const std::vector<int>& dofs) {
         Eigen::MatrixXd B(static_cast<Eigen::Index>(dofs.size()), m);
         B.leftCols(m0) = selectRows(X0, dofs);
@@ -372,9 +443,8 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
 
     ReducedModel red;
     red.omegaSquared = lambda;
-    const double cutoff = 2.0 * M_PI * settings.dynamicCutoffHz;
-    red.dynamicCount = static_cast<int>(
-        std::upper_bound(lambda.data(), lambda.data() + m, cutoff * cutoff) - lambda.data());
+    red.dynamicCount =
+        dynamicCoordinateCount(lambda, settings.dynamicCutoffHz, settings.cutoffGapWindow);
     const int nd = red.dynamicCount;
 
     const Eigen::MatrixXd U = basisRows(loaded) * Y; // rail DOFs × m, railDofIndex order
@@ -396,18 +466,9 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     }
 
     red.probes = full.probes;
-    const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
-    Eigen::MatrixXd probeStaticStress, probeStaticUz;
     if (probes > 0) {
         red.probeStressZZRows = recoveryRows(full.probeStressZZ) * Y;
-        // The uz rows of the probe displacement matrix (rows 3p + 2).
-        SparseMatrix pick(probes, full.probeDisplacement.rows());
-        for (Eigen::Index p = 0; p < probes; ++p) pick.insert(p, 3 * p + 2) = 1.0;
-        const SparseMatrix uzRecovery = pick * full.probeDisplacement;
         red.probeDisplacementZRows = recoveryRows(uzRecovery) * Y;
-        // Full-order static probe response to each unit rail-node load (unscaled X0).
-        probeStaticStress = (full.probeStressZZ * X0) * scale.cwiseInverse().asDiagonal();
-        probeStaticUz = (uzRecovery * X0) * scale.cwiseInverse().asDiagonal();
     } else {
         red.probeStressZZRows.resize(0, m);
         red.probeDisplacementZRows.resize(0, m);

@@ -3,13 +3,18 @@
 // Basis (u ≈ Φ q), all in the FullModel's free-DOF numbering, track frame, SI:
 //  1. static block: X0 = K⁻¹ F for a unit vertical force and a unit θy moment at every rail
 //     node of both rails. A Hermite-consistent point load anywhere on a rail is a
-//     combination of these columns, so its static response lies in span(X0) exactly.
+//     combination of these columns, so its static response lies in span(X0) exactly. The
+//     basis holds an M-orthonormal Q0 = K⁻¹ F W of the same span, solved for directly, with
+//     refined solves (track/refined_solve.h): X0's nearly parallel columns fix their span in
+//     double precision only to about 1e-10, which the Krylov blocks would amplify.
 //  2. Krylov blocks: S1 = the krylovBlockSize lowest Ritz vectors of the static block, then
 //     X_k = K⁻¹ M S_k, M-orthogonalised against everything before (twice), and the
 //     principal directions of what is left kept (deflating dependent vectors); S_{k+1} = X_k.
 //  3. Rayleigh–Ritz on the whole basis: mass-normalised coordinates, diagonal stiffness,
-//     sorted by ω. K's projection onto X0 is taken from K X0 = F (no sparse product), which
+//     sorted by ω. K's projection onto Q0 is taken from K Q0 = F W (no sparse product), which
 //     is what keeps the reduced static response equal to the full-order one to round-off.
+//  4. Split: coordinates up to the widest gap in the Ritz spectrum just below the cut-off are
+//     dynamic, the rest quasi-static.
 // docs/reduction.md gives the reasons and the measurements.
 #pragma once
 
@@ -35,11 +40,17 @@ struct ReductionSettings {
     /// A Krylov direction whose M-norm, after orthogonalisation against the basis, is below
     /// this fraction of its norm before is dependent and dropped.
     double deflationTolerance = 1e-7;
-    /// Coordinates with a frequency at or below this are dynamic, the rest quasi-static.
+    /// Coordinates with a frequency at or below this are dynamic (up to the gap below), the
+    /// rest quasi-static.
     /// 300 Hz: measured (docs/reduction.md) to cost nothing against 1000 Hz on the meshed
     /// test track (the Ritz values of a few shift-0 blocks cluster low), while it keeps the
     /// fastest dynamic coordinate slow for the coupled run's explicit integrator.
     double dynamicCutoffHz = 300.0;
+    /// The split between dynamic and quasi-static coordinates is placed in the widest gap
+    /// between neighbouring Ritz frequencies whose lower end lies within this fraction below
+    /// dynamicCutoffHz, so that round-off moving a Ritz value by a little cannot move it across
+    /// the split (docs/reduction.md, "Reproducibility"). 0: split at dynamicCutoffHz itself.
+    double cutoffGapWindow = 0.05;
     /// Shift frequencies f_j (Hz) of the Krylov sequences; krylovBlocks blocks at each.
     /// Empty: shift 0 only (the default: shifts 0, 25, 50, 75, 100 Hz measured worse on the
     /// meshed test track, and each needs a slow indefinite LDLᵀ factor of K − σM).
@@ -57,6 +68,7 @@ struct ReductionStatistics {
     int krylovBlocksDone = 0;
     double shiftFactorSeconds = 0.0;   ///< all indefinite factorisations together
     std::size_t shiftFactorBytes = 0;  ///< largest indefinite factor
+    int refinementSteps = 0;           ///< iterative-refinement steps, all solves together
     double factorSeconds = 0.0;
     double staticSolveSeconds = 0.0;
     double krylovSeconds = 0.0;
