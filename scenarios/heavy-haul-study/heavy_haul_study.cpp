@@ -48,6 +48,19 @@ std::string numberText(double v) {
     return s.str();
 }
 
+/// Text that reads back as `v` exactly, with the fewest digits from six up (six: "20", not
+/// "2e+01"): a default declared as text from the run loop's own value gives the run loop that
+/// very value.
+std::string exactText(double v) {
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::ostringstream s;
+        s.precision(digits);
+        s << v;
+        if (std::stod(s.str()) == v) return s.str();
+    }
+    return numberText(v);
+}
+
 /// sato_A: "continuous" (contact::satoCoefficientContinuousAt for the case's FRA class and
 /// switch wavelength) or a number in [0, 1e-5].
 double satoCoefficient(const std::string& text, int fraClass, double lambdaSwitch) {
@@ -65,6 +78,121 @@ double satoCoefficient(const std::string& text, int fraClass, double lambdaSwitc
     return value;
 }
 
+// The steps of HeavyHaulStudy::cases, in order.
+
+/// The values the sweep runs through.
+struct SweepValues {
+    std::vector<double> loads;  ///< axle loads (t)
+    std::vector<double> speeds; ///< km/h, as given (the reference speed may be among them)
+    std::vector<double> seeds;  ///< whole numbers
+};
+
+SweepValues readSweepValues(const ParameterSet& p) {
+    SweepValues sweep;
+    sweep.loads = p.numbers("axle_loads");
+    sweep.speeds = p.numbers("speeds");
+    if (p.string("preset") == "quick") {
+        sweep.loads = {30};
+        sweep.speeds = {5, 60, 100};
+    }
+    sweep.seeds = p.numbers("seeds");
+    requireDistinct(sweep.loads, "axle_loads");
+    requireDistinct(sweep.speeds, "speeds");
+    requireDistinct(sweep.seeds, "seeds");
+    for (double s : sweep.seeds)
+        if (s != std::floor(s))
+            throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
+                             "whole numbers");
+    return sweep;
+}
+
+/// The consist file's path, "" for trains of one wagon type; a consist's tables carry one
+/// axle load as their label.
+std::string consistFile(const ParameterSet& p, const std::vector<double>& loads) {
+    const std::string consist =
+        p.string("consist").empty()
+            ? ""
+            : requireDataFile(DataKind::Consist, p.string("consist"), "scenario parameters", "consist");
+    if (!consist.empty() && loads.size() != 1)
+        throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                         std::to_string(loads.size()) + " values",
+                         "one axle load (the label of a consist's tables) when consist is set");
+    return consist;
+}
+
+/// The static reference (the study's 5 km/h run) first, then the dynamic speeds.
+std::vector<double> caseSpeedsFrom(const std::vector<double>& speeds, double referenceSpeed) {
+    std::vector<double> caseSpeeds{referenceSpeed};
+    for (double v : speeds) {
+        if (v == referenceSpeed) continue;
+        if (v < referenceSpeed)
+            throw InputError(InputLocation{"scenario parameters", 0, "speeds"}, numberText(v),
+                             "speeds above reference_speed (" + numberText(referenceSpeed) +
+                                 " km/h, the static reference)");
+        caseSpeeds.push_back(v);
+    }
+    return caseSpeeds;
+}
+
+/// Every study depth under the centreline, then every one under the left rail.
+std::vector<ProbeSpec> studyProbes() {
+    std::vector<ProbeSpec> probes;
+    for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
+    for (double d : kStudyDepths) probes.push_back({d, 0.75, -1.0, "under left rail"});
+    return probes;
+}
+
+/// The wagon file of an axle load (vehicles/wagon-<load>t.urdf), "" when a consist is run.
+std::string wagonFile(double load, const std::string& consist) {
+    if (std::abs(load - std::round(load)) > 1e-9) {
+        throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
+                         numberText(load), "whole tonnes (one wagon file per load)");
+    }
+    const std::string wagon = "wagon-" + numberText(load) + "t";
+    return consist.empty()
+               ? requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads")
+               : "";
+}
+
+/// The files a case runs with: one wagon type (vehicle) or a consist, and the track.
+struct CaseFiles {
+    std::string vehicle, consist, track;
+};
+
+/// One case: the static reference (smooth rails, quasi-static unless asked otherwise) or a
+/// dynamic run with the irregularity of `seed`.
+CaseSpec makeCase(const ParameterSet& p, const CaseFiles& files, const std::vector<ProbeSpec>& probes,
+                  double satoA, double load, double v, double seed, bool reference) {
+    CaseSpec c;
+    std::ostringstream id;
+    id << numberText(load) << "t_" << numberText(v) << "kmh";
+    if (!reference) id << "_seed" << static_cast<long>(seed);
+    c.id = id.str();
+    c.coupling = p.string("coupling");
+    c.vehicleFile = files.vehicle;
+    c.consistFile = files.consist;
+    c.cars = static_cast<int>(p.integer("cars"));
+    c.speedKmh = v;
+    c.axleLoadT = load;
+    c.trackFile = files.track;
+    c.probes = probes;
+    c.timeStep = p.number("time_step");
+    c.integrator = p.string("integrator");
+    c.modalTrackDamping = p.string("track_damping") == "modal";
+    c.outputRateHz = p.number("output_rate_hz");
+    c.irregularity.enabled = !reference && p.boolean("irregularity");
+    c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
+    c.irregularity.satoA = satoA;
+    c.irregularity.seed = static_cast<std::uint64_t>(seed);
+    c.quasiStatic = reference && p.string("static_method") == "quasi-static";
+    c.geometry.leadDistance = p.number("lead_distance");
+    c.geometry.leadDistanceIrregular = p.number("lead_distance_irregular");
+    c.geometry.trailDistance = p.number("trail_distance");
+    c.geometry.quasiStaticStep = p.number("quasi_static_step");
+    c.tags = {{"reference", reference ? "static" : "dynamic"}};
+    return c;
+}
+
 class HeavyHaulStudy : public Scenario {
 public:
     std::string description() const override {
@@ -75,134 +203,87 @@ public:
         using T = ParameterSpec::Type;
         return {
             {"preset", T::String, "full", 0, 0, {"full", "quick"},
-             "full: the study's sweep; quick: 30 t at 5, 60, 100 km/h (minutes on 2 cores)"},
+             "full: the study's sweep; quick: 30 t at 5, 60, 100 km/h (minutes on 2 cores)", ""},
             {"axle_loads", T::NumberList, "23,25,27,30", 21, 30, {},
-             "axle loads (t); each selects vehicles/wagon-<load>t.urdf"},
+             "axle loads (t); each selects vehicles/wagon-<load>t.urdf", "t"},
             {"speeds", T::NumberList, "5,50,55,60,65,70,75,80,85,90,95,100", 1, 120, {},
-             "speeds (km/h) of the dynamic runs; reference_speed among them is the static reference"},
+             "speeds (km/h) of the dynamic runs; reference_speed among them is the static reference",
+             "km/h"},
             {"reference_speed", T::Number, "5", 0.5, 30, {},
              "speed (km/h) of the static reference run (no irregularity), run for every axle load "
-             "whether or not `speeds` lists it; the other speeds must be faster"},
-            {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)"},
-            {"cars", T::Integer, "8", 1, 20, {}, "cars per train"},
+             "whether or not `speeds` lists it; the other speeds must be faster", "km/h"},
+            {"seeds", T::NumberList, "1", 1, 1e9, {}, "irregularity seeds (one case per seed)", ""},
+            {"cars", T::Integer, "8", 1, 20, {}, "cars per train", ""},
             {"consist", T::String, "", 0, 0, {},
              "a consist file (name in vehicles/consists/ or path) for a mixed train, e.g. a "
              "locomotive and wagons; replaces wagon-<load>t × cars; axle_loads must then list "
-             "one value, the label of its tables"},
-            {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)"},
+             "one value, the label of its tables", ""},
+            {"track", T::String, "heavy-haul", 0, 0, {}, "track description (name or path)", ""},
             {"coupling", T::String, "track_subgrade", 0, 0, {},
              "the track model the train runs on: a registered coupling (trackbed list); "
-             "track_subgrade: the reduced 3D FE model"},
+             "track_subgrade: the reduced 3D FE model", ""},
             {"irregularity", T::Boolean, "true", 0, 0, {},
-             "false: every run on a smooth track (checks and studies of the track alone)"},
-            {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity"},
+             "false: every run on a smooth track (checks and studies of the track alone)", ""},
+            {"fra_class", T::Integer, "6", 1, 6, {}, "FRA class of the long-wave irregularity", ""},
             // The study names the Sato spectrum but not its A (published range 4.15e-8 … 5e-7,
             // docs/contact.md). Default: the A that makes the rail-top PSD continuous at the
             // FRA/Sato switch wavelength (contact/irregularity_spectra.h), chosen by that
             // physical criterion and not against the study's results; 1.80e-7 for class 6.
             {"sato_A", T::String, "continuous", 0, 0, {},
              "Sato short-wave coefficient (m²·(rad/m)²), a number in [0, 1e-5], or \"continuous\": "
-             "the value that makes the rail-top PSD continuous with the FRA class's at the 1 m switch"},
+             "the value that makes the rail-top PSD continuous with the FRA class's at the 1 m switch",
+             "m²·(rad/m)²"},
             {"static_method", T::String, "quasi-static", 0, 0, {"quasi-static", "dynamic"},
-             "how the static-reference run is computed"},
+             "how the static-reference run is computed", ""},
             {"track_damping", T::String, "full", 0, 0, {"full", "modal"},
-             "full: reduced damping matrix as projected; modal: its diagonal only (faster)"},
+             "full: reduced damping matrix as projected; modal: its diagonal only (faster)", ""},
             // 2.5e-4 s with velocity Verlet: on the default track (30 t, 100 km/h, 8 cars) the
             // maxima are within 0.1 % (stress) and 1.9 % (acceleration; 0.4 % below 100 Hz) of
             // RK3 at 6.25e-5 s, at a third of RK3's cost at 2.5e-4 s (docs/coupling.md, "Time
             // step and integrator"); the dynamic band ends at 300 Hz, ω·dt = 0.47.
-            {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)"},
+            {"time_step", T::Number, "2.5e-4", 1e-6, 1e-2, {}, "integration step (s)", "s"},
             {"integrator", T::String, "auto", 0, 0, {"auto", "verlet", "rk3"},
              "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three; auto: "
-             "Verlet where it is stable at the step for the track model, else RK3"},
-            {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)"},
+             "Verlet where it is stable at the step for the track model, else RK3", ""},
+            {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)", "Hz"},
+            // Where the run loop places the train (framework/api/case_spec.h RunGeometry); the
+            // defaults are the run loop's own.
+            {"lead_distance", T::Number, exactText(RunGeometry{}.leadDistance), 0, 1000, {},
+             "distance (m) from the front wheelset to the track model at the start, smooth track", "m"},
+            // The irregularity fades in from 0.5 m behind the front wheelset's start to 1 m
+            // before the track model: below 2 m that is a step, not a fade.
+            {"lead_distance_irregular", T::Number, exactText(RunGeometry{}.leadDistanceIrregular), 2,
+             1000, {},
+             "the same with an irregularity: room for it to fade in over lead - 1.5 m before the "
+             "track model", "m"},
+            {"trail_distance", T::Number, exactText(RunGeometry{}.trailDistance), 0, 1000, {},
+             "distance (m) the last wheelset runs past the farthest probe before the run ends", "m"},
+            // Fine against the 0.6 m sleeper bay and the probes' depths; coarser steps can miss
+            // the peak between two positions.
+            {"quasi_static_step", T::Number, exactText(RunGeometry{}.quasiStaticStep), 1e-3, 1, {},
+             "step (m) between train positions of the quasi-static reference", "m"},
         };
     }
 
     std::vector<CaseSpec> cases(const ParameterSet& p) const override {
-        std::vector<double> loads = p.numbers("axle_loads");
-        std::vector<double> speeds = p.numbers("speeds");
-        if (p.string("preset") == "quick") {
-            loads = {30};
-            speeds = {5, 60, 100};
-        }
-        const std::vector<double> seeds = p.numbers("seeds");
-        requireDistinct(loads, "axle_loads");
-        requireDistinct(speeds, "speeds");
-        requireDistinct(seeds, "seeds");
-        for (double s : seeds)
-            if (s != std::floor(s))
-                throw InputError(InputLocation{"scenario parameters", 0, "seeds"}, numberText(s),
-                                 "whole numbers");
-        const std::string track =
-            requireDataFile(DataKind::Track, p.string("track"), "scenario parameters", "track");
-        const std::string consist =
-            p.string("consist").empty()
-                ? ""
-                : requireDataFile(DataKind::Consist, p.string("consist"), "scenario parameters", "consist");
-        if (!consist.empty() && loads.size() != 1)
-            throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
-                             std::to_string(loads.size()) + " values",
-                             "one axle load (the label of a consist's tables) when consist is set");
-        // The static reference (the study's 5 km/h run) first, then the dynamic speeds.
+        const SweepValues sweep = readSweepValues(p);
+        CaseFiles files;
+        files.track = requireDataFile(DataKind::Track, p.string("track"), "scenario parameters", "track");
+        files.consist = consistFile(p, sweep.loads);
         const double referenceSpeed = p.number("reference_speed");
-        std::vector<double> caseSpeeds{referenceSpeed};
-        for (double v : speeds) {
-            if (v == referenceSpeed) continue;
-            if (v < referenceSpeed)
-                throw InputError(InputLocation{"scenario parameters", 0, "speeds"}, numberText(v),
-                                 "speeds above reference_speed (" + numberText(referenceSpeed) +
-                                     " km/h, the static reference)");
-            caseSpeeds.push_back(v);
-        }
-
+        const std::vector<double> caseSpeeds = caseSpeedsFrom(sweep.speeds, referenceSpeed);
         const double satoA = satoCoefficient(p.string("sato_A"), static_cast<int>(p.integer("fra_class")),
                                              IrregularitySettings{}.lambdaSwitch);
-
-        std::vector<ProbeSpec> probes;
-        for (double d : kStudyDepths) probes.push_back({d, 0.0, -1.0, "centreline"});
-        for (double d : kStudyDepths) probes.push_back({d, 0.75, -1.0, "under left rail"});
+        const std::vector<ProbeSpec> probes = studyProbes();
 
         std::vector<CaseSpec> out;
-        for (double load : loads) {
-            if (std::abs(load - std::round(load)) > 1e-9) {
-                throw InputError(InputLocation{"scenario parameters", 0, "axle_loads"},
-                                 numberText(load), "whole tonnes (one wagon file per load)");
-            }
-            const std::string wagon = "wagon-" + numberText(load) + "t";
-            const std::string vehicle =
-                consist.empty()
-                    ? requireDataFile(DataKind::Vehicle, wagon, "scenario parameters", "axle_loads")
-                    : "";
+        for (double load : sweep.loads) {
+            files.vehicle = wagonFile(load, files.consist);
             for (double v : caseSpeeds) {
                 const bool reference = v == referenceSpeed;
-                const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : seeds;
-                for (double seed : caseSeeds) {
-                    CaseSpec c;
-                    std::ostringstream id;
-                    id << numberText(load) << "t_" << numberText(v) << "kmh";
-                    if (!reference) id << "_seed" << static_cast<long>(seed);
-                    c.id = id.str();
-                    c.coupling = p.string("coupling");
-                    c.vehicleFile = vehicle;
-                    c.consistFile = consist;
-                    c.cars = static_cast<int>(p.integer("cars"));
-                    c.speedKmh = v;
-                    c.axleLoadT = load;
-                    c.trackFile = track;
-                    c.probes = probes;
-                    c.timeStep = p.number("time_step");
-                    c.integrator = p.string("integrator");
-                    c.modalTrackDamping = p.string("track_damping") == "modal";
-                    c.outputRateHz = p.number("output_rate_hz");
-                    c.irregularity.enabled = !reference && p.boolean("irregularity");
-                    c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
-                    c.irregularity.satoA = satoA;
-                    c.irregularity.seed = static_cast<std::uint64_t>(seed);
-                    c.quasiStatic = reference && p.string("static_method") == "quasi-static";
-                    c.tags = {{"reference", reference ? "static" : "dynamic"}};
-                    out.push_back(c);
-                }
+                const std::vector<double> caseSeeds = reference ? std::vector<double>{0} : sweep.seeds;
+                for (double seed : caseSeeds)
+                    out.push_back(makeCase(p, files, probes, satoA, load, v, seed, reference));
             }
         }
         return out;
