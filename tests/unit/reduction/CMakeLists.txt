@@ -1,5 +1,8 @@
-add_library(trackbed_reduction_test_models STATIC small_track_model.cpp)
-target_link_libraries(trackbed_reduction_test_models PUBLIC trackbed_track PRIVATE trackbed_warnings)
+add_library(trackbed_reduction_test_models STATIC small_track_model.cpp round_off_variant.cpp)
+target_link_libraries(trackbed_reduction_test_models PUBLIC trackbed_track ${CMAKE_DL_LIBS}
+  PRIVATE trackbed_warnings)
+# round_off_variant.h is used by tests/validation/coupled as well.
+target_include_directories(trackbed_reduction_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 trackbed_add_gtest(test_reduction_sparse_cholesky LABEL unit SOURCES test_sparse_cholesky.cpp
   LIBRARIES trackbed_track)
@@ -26,6 +29,10 @@ trackbed_add_gtest(test_reduction_broadband LABEL unit SOURCES test_reduced_vs_f
 trackbed_add_gtest(test_reduction_broadband_default_track LABEL validation
   SOURCES test_reduced_vs_full_broadband_default.cpp LIBRARIES trackbed_reduction_broadband
   TIMEOUT 7200)
+# Two builds differing in round-off (renumbered DOFs, BLAS threads) agree: small test track
+# (two reductions, ~20 s of one core) and the cut-off gap rule on the stand-in.
+trackbed_add_gtest(test_reduction_reproducibility LABEL unit
+  SOURCES test_reduction_reproducibility.cpp LIBRARIES trackbed_reduction_test_models)
 trackbed_add_gtest(test_reduction_cache LABEL unit SOURCES test_reduced_model_cache.cpp
   LIBRARIES trackbed_reduction_test_models)
 # The model-code version in the cache key changes when an element or recovery constant does.

@@ -26,3 +26,8 @@ target_sources(validation_off_section_track PRIVATE wheel_load_bands.cpp)
 # The [contact], [fe_section] and run-placement keys reach a coupled run (small track, one
 # car: six short runs, about a minute).
 trackbed_add_coupled_validation(validation_contact_inputs_run test_contact_inputs_run.cpp validation 1800)
+# Two default-track models differing only in round-off give the same coupled-run maxima
+# (builds both models: ~2 × 6 min, 3.5 GiB at a time).
+trackbed_add_coupled_validation(validation_reproducible_reduction test_reproducible_reduction.cpp
+  validation 7200)
+target_link_libraries(validation_reproducible_reduction PRIVATE trackbed_reduction_test_models)
