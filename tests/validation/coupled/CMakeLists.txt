@@ -27,7 +27,7 @@ target_sources(validation_off_section_track PRIVATE wheel_load_bands.cpp)
 # car: six short runs, about a minute).
 trackbed_add_coupled_validation(validation_contact_inputs_run test_contact_inputs_run.cpp validation 1800)
 # Two default-track models differing only in round-off give the same coupled-run maxima
-# (builds both models: ~2 × 6 min, 3.5 GiB at a time).
+# (builds both models: 2 × 16 min at load 5, 3.5 GiB at a time).
 trackbed_add_coupled_validation(validation_reproducible_reduction test_reproducible_reduction.cpp
   validation 7200)
 target_link_libraries(validation_reproducible_reduction PRIVATE trackbed_reduction_test_models)
