@@ -180,6 +180,372 @@ std::vector<int> columnSupport(const SparseMatrix& A) {
     return cols;
 }
 
+
+// Step 1 of the method: the static block, and the full-order statics the quasi-static part
+// is computed from.
+struct StaticBlock {
+    std::vector<int> loaded;          ///< the rail-node DOFs F loads, railDofIndex order
+    Eigen::MatrixXd Q0;               ///< n × m0, M-orthonormal, span K⁻¹F
+    Eigen::MatrixXd W;                ///< K Q0 = F W
+    Eigen::MatrixXd K00;              ///< Q0ᵀ K Q0
+    Eigen::MatrixXd railFlexibility;  ///< Fᵀ K⁻¹ F, exact
+    SparseMatrix uzRecovery;          ///< the uz rows of the probe displacement recovery
+    Eigen::MatrixXd probeStaticStress, probeStaticUz; ///< probes × m0: response to F
+};
+
+// X = K⁻¹ B, B = F (unit loads on the `loaded` DOFs, one column each) or B = F W with
+// `weights` W; chunk by chunk of columns, each solve refined (track/refined_solve.h).
+Eigen::MatrixXd solveRailLoads(const SparseCholesky& kFactor, const SparseMatrix& K,
+                               const std::vector<int>& loaded, const Eigen::MatrixXd* weights,
+                               ReductionStatistics& stats) {
+    const Eigen::Index n = K.rows(), m0 = static_cast<Eigen::Index>(loaded.size());
+    Eigen::MatrixXd X(n, m0), B, Xc;
+    for (Eigen::Index c0 = 0; c0 < m0; c0 += chunkColumns) {
+        const Eigen::Index k = std::min(chunkColumns, m0 - c0);
+        B.setZero(n, k);
+        if (weights) {
+            for (Eigen::Index i = 0; i < m0; ++i) B.row(loaded[i]) = weights->row(i).segment(c0, k);
+        } else {
+            for (Eigen::Index j = 0; j < k; ++j) B(loaded[c0 + j], j) = 1.0;
+        }
+        stats.refinementSteps += solveRefined(kFactor, K, B, Xc);
+        X.middleCols(c0, k) = Xc;
+    }
+    return X;
+}
+
+// Full-order static flexibility at the rail DOFs, G_F = Fᵀ K⁻¹ F (exact, symmetric), and the
+// full-order static probe response to each unit rail-node load, from X0 = K⁻¹ F.
+void fullOrderStatics(const FullModel& full, const Eigen::MatrixXd& X0, StaticBlock& s) {
+    s.railFlexibility = symmetric(selectRows(X0, s.loaded));
+    const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
+    if (probes == 0) return;
+    // The uz rows of the probe displacement matrix (rows 3p + 2).
+    SparseMatrix pick(probes, full.probeDisplacement.rows());
+    for (Eigen::Index p = 0; p < probes; ++p) pick.insert(p, 3 * p + 2) = 1.0;
+    s.uzRecovery = pick * full.probeDisplacement;
+    s.probeStaticStress = full.probeStressZZ * X0;
+    s.probeStaticUz = s.uzRecovery * X0;
+}
+
+// The basis holds, in place of X0, an M-orthonormal basis of the same span solved for
+// directly: Q0 = K⁻¹ (F W). The static responses to neighbouring rail-node loads are nearly
+// parallel (the mass Gram of the unit-M-norm columns has a condition number of order 1e11 on
+// the test tracks), so X0 in double precision fixes its own span only to about 1e-10, and any
+// combination of its columns (Gram–Schmidt against it, Rayleigh–Ritz with its Gram) loses as
+// much; the Krylov blocks grown from it amplify that by orders of magnitude
+// (docs/reduction.md, "Reproducibility"). Q0's columns are solved for one by one, each to
+// working precision, and are nearly orthogonal, so their span is as accurate as a solve.
+// W: Cholesky-QR of X0 in the M inner product after scaling its columns to unit M-norm
+// (Q = X0 D U⁻¹ with (X0 D)ᵀ M (X0 D) = UᵀU); the same W applied to F, solved, and one more
+// Cholesky-QR pass of the nearly orthonormal result restores orthonormality to round-off (the
+// pair is CholeskyQR2: Fukaya, Nakatsukasa, Yanagisawa, Yamamoto 2014). X0 is overwritten.
+void orthonormalStaticBlock(const FullModel& full, const SparseCholesky& kFactor,
+                            Eigen::MatrixXd& X0, StaticBlock& s, ReductionStatistics& stats) {
+    const Eigen::Index m0 = X0.cols();
+    const Eigen::VectorXd norms = symmetric(gram(full.mass, X0, X0)).diagonal().cwiseSqrt();
+    for (Eigen::Index j = 0; j < m0; ++j) X0.col(j) /= norms[j];
+    s.W = norms.cwiseInverse().asDiagonal();
+    massGramFactor(full.mass, X0).matrixU().solveInPlace<Eigen::OnTheRight>(s.W);
+    X0.resize(0, 0);
+    s.Q0 = solveRailLoads(kFactor, full.stiffness, s.loaded, &s.W, stats);
+    const Eigen::LLT<Eigen::MatrixXd> chol = massGramFactor(full.mass, s.Q0);
+    chol.matrixU().solveInPlace<Eigen::OnTheRight>(s.Q0);
+    chol.matrixU().solveInPlace<Eigen::OnTheRight>(s.W);
+    // K Q0 = F W, so Q0ᵀ K Q0 = (rows of Q0 at the loaded DOFs)ᵀ W: K's projection without a
+    // sparse product (K's largest entries, the fasteners' roll springs, are 1e5 times its
+    // median diagonal entry; in a product they would swamp the soil's share in round-off).
+    s.K00 = symmetric(selectRows(s.Q0, s.loaded).transpose() * s.W);
+}
+
+StaticBlock staticBlock(const FullModel& full, const SparseCholesky& kFactor,
+                        ReductionStatistics& stats) {
+    StaticBlock s;
+    s.loaded = railLoadDofs(full);
+    // X0 = K⁻¹ F, F = unit loads on the rail-node DOFs.
+    Eigen::MatrixXd X0 = solveRailLoads(kFactor, full.stiffness, s.loaded, nullptr, stats);
+    fullOrderStatics(full, X0, s);
+    orthonormalStaticBlock(full, kFactor, X0, s, stats);
+    stats.staticVectors = static_cast<int>(s.loaded.size());
+    return s;
+}
+
+// M S for a block's start S: the previous block, or Q0 V0 (V0: the lowest Ritz vectors of the
+// static block) formed chunk by chunk inside the product, never as a whole n × b0 matrix.
+Eigen::MatrixXd massTimesStart(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
+                               const Eigen::MatrixXd& V0, const Eigen::MatrixXd* start) {
+    const Eigen::Index cols = start ? start->cols() : V0.cols();
+    Eigen::MatrixXd R(M.rows(), cols), S;
+    for (Eigen::Index c0 = 0; c0 < cols; c0 += chunkColumns) {
+        const Eigen::Index k = std::min(chunkColumns, cols - c0);
+        if (start) {
+            R.middleCols(c0, k).noalias() = M * start->middleCols(c0, k);
+        } else {
+            S.resize(M.rows(), k);
+            assignTallProduct(S, Q0, V0.middleCols(c0, k));
+            R.middleCols(c0, k).noalias() = M * S;
+        }
+    }
+    return R;
+}
+
+// R ← (K − σM)⁻¹ R. The indefinite factor (σ > 0) does not pivot: its residual is checked.
+void shiftedSolve(const FullModel& full, const SparseCholesky& solver, double sigma, double fHz,
+                  Eigen::MatrixXd& R) {
+    Eigen::MatrixXd MS;
+    if (sigma > 0.0) MS = R;
+    solver.solveInPlace(R);
+    if (sigma <= 0.0) return;
+    const double res = (full.stiffness * R - sigma * (full.mass * R) - MS).norm();
+    if (!(res <= 1e-6 * MS.norm()))
+        throw NumericalError("reduceModel: shifted solve at " + formatValue(fHz) +
+                             " Hz has relative residual " + formatValue(res / MS.norm()) +
+                             " (unstable LDLᵀ pivots); choose another shift");
+}
+
+// R M-orthogonalised against [Q0 | Z], its principal directions above the deflation
+// tolerance kept (at most the block size) and M-orthonormalised. An empty matrix when nothing
+// is left, which ends the sequence.
+Eigen::MatrixXd deflatedBlock(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
+                              const std::vector<Eigen::MatrixXd>& Z, Eigen::MatrixXd R,
+                              const ReductionSettings& settings, ReductionStatistics& stats) {
+    // Unit M-norm columns, so residual norms below are fractions of the original.
+    const Eigen::VectorXd norms = gram(M, R, R).diagonal().cwiseSqrt();
+    for (Eigen::Index j = 0; j < R.cols(); ++j) R.col(j) /= norms[j];
+    // Classical Gram–Schmidt twice is enough for orthogonality to round-off
+    // (Giraud, Langou, Rozložník 2005).
+    orthogonalise(M, Q0, Z, R);
+    orthogonalise(M, Q0, Z, R);
+    // Principal directions of what is left; drop those below the tolerance.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(symmetric(gram(M, R, R)));
+    const Eigen::VectorXd& sigmaR = residual.eigenvalues(); // increasing
+    const double floor = settings.deflationTolerance * settings.deflationTolerance;
+    Eigen::Index keep = 0;
+    while (keep < sigmaR.size() && sigmaR[sigmaR.size() - 1 - keep] > floor &&
+           keep < settings.krylovBlockSize)
+        ++keep;
+    stats.deflatedVectors += static_cast<int>(R.cols() - keep);
+    if (keep == 0) return {};
+    const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
+    const Eigen::VectorXd sc = sigmaR.tail(keep).cwiseSqrt().cwiseInverse();
+    multiplyInPlace(R, V * sc.asDiagonal());
+    // One more pass and a Cholesky-QR: the kept directions were small residuals, so restore
+    // orthogonality and unit M-norm to round-off.
+    orthogonalise(M, Q0, Z, R);
+    const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(M, R, R)));
+    if (zz.info() != Eigen::Success) {
+        // Only round-off was left (the space is exhausted).
+        stats.deflatedVectors += static_cast<int>(R.cols());
+        return {};
+    }
+    zz.matrixU().solveInPlace<Eigen::OnTheRight>(R);
+    return R;
+}
+
+// One Krylov sequence at shift σ = (2π fHz)²: X ← (K − σM)⁻¹ M X from Q0 V0, appended to Z.
+void appendKrylovSequence(const FullModel& full, const SparseCholesky& kFactor, double fHz,
+                          const Eigen::MatrixXd& Q0, const Eigen::MatrixXd& V0,
+                          const ReductionSettings& settings, std::vector<Eigen::MatrixXd>& Z,
+                          ReductionStatistics& stats) {
+    if (!(fHz >= 0.0) || !std::isfinite(fHz))
+        throw NumericalError("reduceModel: shift frequency " + formatValue(fHz) +
+                             " Hz; expected a finite value ≥ 0");
+    const double sigma = std::pow(2.0 * M_PI * fHz, 2);
+    SparseCholesky shifted(SparseCholesky::Kind::indefinite);
+    const SparseCholesky* solver = &kFactor;
+    if (sigma > 0.0) {
+        const auto tf = Clock::now();
+        shifted.factorize(SparseMatrix(full.stiffness - sigma * full.mass));
+        stats.shiftFactorSeconds += secondsSince(tf);
+        stats.shiftFactorBytes = std::max(stats.shiftFactorBytes, shifted.factorBytes());
+        solver = &shifted;
+    }
+    // start points into Z (reserved by the caller: no reallocation while a block reads it).
+    const Eigen::MatrixXd* start = nullptr;
+    for (int block = 0; block < settings.krylovBlocks; ++block) {
+        Eigen::MatrixXd R = massTimesStart(full.mass, Q0, V0, start);
+        shiftedSolve(full, *solver, sigma, fHz, R);
+        Eigen::MatrixXd Znew = deflatedBlock(full.mass, Q0, Z, std::move(R), settings, stats);
+        if (Znew.cols() == 0) break;
+        stats.krylovVectors += static_cast<int>(Znew.cols());
+        Z.push_back(std::move(Znew));
+        start = &Z.back();
+        ++stats.krylovBlocksDone;
+    }
+}
+
+// Step 2: Krylov blocks at each shift σ_j = (2π f_j)². Shift 0 is the classical
+// load-dependent Ritz sequence; shifts inside the band make the basis reproduce the frequency
+// response there (rational Krylov: Ruhe 1994), which shift 0 alone approaches only slowly
+// when the spectrum below the band is dense. Each sequence starts from the lowest Ritz
+// vectors of the static block (most of the dynamic content).
+std::vector<Eigen::MatrixXd> krylovBlocks(const FullModel& full, const SparseCholesky& kFactor,
+                                          const StaticBlock& s, const std::vector<double>& shifts,
+                                          const ReductionSettings& settings,
+                                          ReductionStatistics& stats) {
+    std::vector<Eigen::MatrixXd> Z;
+    if (settings.krylovBlocks <= 0 || settings.krylovBlockSize <= 0) return Z;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(s.K00);
+    if (ritz0.info() != Eigen::Success)
+        throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
+    const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, s.Q0.cols());
+    const Eigen::MatrixXd V0 = ritz0.eigenvectors().leftCols(b0);
+    Z.reserve(static_cast<size_t>(settings.krylovBlocks) * shifts.size());
+    for (double fHz : shifts) appendKrylovSequence(full, kFactor, fHz, s.Q0, V0, settings, Z, stats);
+    return Z;
+}
+
+// The basis [Q0 | Z] as blocks (no n × m copy), and its rows at DOFs or under a recovery.
+struct RitzBasis {
+    const Eigen::MatrixXd& Q0;
+    const std::vector<Eigen::MatrixXd>& Z;
+    std::vector<Eigen::Index> zOffset; ///< column of Z[b] in the basis
+    Eigen::Index m = 0;
+
+    RitzBasis(const Eigen::MatrixXd& q0, const std::vector<Eigen::MatrixXd>& z) : Q0(q0), Z(z) {
+        m = Q0.cols();
+        for (const auto& b : Z) {
+            zOffset.push_back(m);
+            m += b.cols();
+        }
+    }
+    Eigen::MatrixXd rows(const std::vector<int>& dofs) const {
+        Eigen::MatrixXd B(static_cast<Eigen::Index>(dofs.size()), m);
+        B.leftCols(Q0.cols()) = selectRows(Q0, dofs);
+        for (size_t b = 0; b < Z.size(); ++b)
+            B.middleCols(zOffset[b], Z[b].cols()) = selectRows(Z[b], dofs);
+        return B;
+    }
+    // S [Q0 | Z] for a sparse recovery matrix S (rows × n).
+    Eigen::MatrixXd recovered(const SparseMatrix& S) const {
+        Eigen::MatrixXd B(S.rows(), m);
+        B.leftCols(Q0.cols()) = S * Q0;
+        for (size_t b = 0; b < Z.size(); ++b) B.middleCols(zOffset[b], Z[b].cols()) = S * Z[b];
+        return B;
+    }
+};
+
+// Step 3: [Q0 | Z]ᵀ K [Q0 | Z]. The basis is M-orthonormal to round-off, so the projected
+// mass matrix is the identity and only K needs products.
+Eigen::MatrixXd projectedStiffness(const FullModel& full, const StaticBlock& s,
+                                   const RitzBasis& basis) {
+    const Eigen::Index m0 = s.Q0.cols();
+    Eigen::MatrixXd Kr = Eigen::MatrixXd::Zero(basis.m, basis.m);
+    Kr.topLeftCorner(m0, m0) = s.K00;
+    if (basis.m > m0) {
+        Eigen::MatrixXd KZ;
+        for (size_t b = 0; b < basis.Z.size(); ++b) {
+            const Eigen::MatrixXd& zb = basis.Z[b];
+            // Q0ᵀ K Z = (K Q0)ᵀ Z = Wᵀ Fᵀ Z: rows of Z at the loaded DOFs.
+            Kr.block(0, basis.zOffset[b], m0, zb.cols()) = s.W.transpose() * selectRows(zb, s.loaded);
+            for (Eigen::Index c0 = 0; c0 < zb.cols(); c0 += chunkColumns) {
+                const Eigen::Index k = std::min(chunkColumns, zb.cols() - c0);
+                KZ.noalias() = full.stiffness * zb.middleCols(c0, k);
+                for (size_t a = 0; a <= b; ++a)
+                    Kr.block(basis.zOffset[a], basis.zOffset[b] + c0, basis.Z[a].cols(), k).noalias() =
+                        basis.Z[a].transpose() * KZ;
+            }
+        }
+        Kr = Eigen::MatrixXd(Kr.selfadjointView<Eigen::Upper>());
+    }
+    return symmetric(Kr);
+}
+
+// The rails' rows of Φ from U (rail DOFs × m in railDofIndex order).
+void fillRails(const FullModel& full, const Eigen::MatrixXd& U, ReducedModel& red) {
+    int offset = 0;
+    for (int r = 0; r < 2; ++r) {
+        const RailDofs& src = full.rails[r];
+        ReducedModel::Rail& dst = red.rails[r];
+        const int nodes = static_cast<int>(src.x.size());
+        dst.y = src.y;
+        dst.zTop = src.zTop;
+        dst.x = src.x;
+        dst.uzRows.resize(nodes, U.cols());
+        dst.thetaYRows.resize(nodes, U.cols());
+        for (int i = 0; i < nodes; ++i) {
+            dst.uzRows.row(i) = U.row(offset + 2 * i);
+            dst.thetaYRows.row(i) = U.row(offset + 2 * i + 1);
+        }
+        offset += 2 * nodes;
+    }
+}
+
+// Damping of the dynamic coordinates: the Rayleigh part is diagonal in the Ritz basis, and so
+// is the constant-ratio form, 2 ζ ω_i on each coordinate; plus Φ_dᵀ C_extra Φ_d computed on the
+// DOFs C_extra touches only.
+void fillDamping(const FullModel& full, const RitzBasis& basis, const Eigen::MatrixXd& Y,
+                 const Eigen::VectorXd& lambda, ReducedModel& red) {
+    const int nd = red.dynamicCount;
+    red.damping = Eigen::MatrixXd::Zero(nd, nd);
+    for (int i = 0; i < nd; ++i)
+        red.damping(i, i) = full.constantDampingRatio > 0.0
+                                ? 2.0 * full.constantDampingRatio * std::sqrt(lambda[i])
+                                : full.rayleighAlpha + full.rayleighBeta * lambda[i];
+    red.dampingIsDiagonal = true;
+    if (nd == 0 || full.extraDamping.nonZeros() == 0) return;
+    const std::vector<int> support = columnSupport(full.extraDamping);
+    if (support.empty()) return;
+    std::vector<int> where(static_cast<size_t>(full.dofCount), -1);
+    for (size_t i = 0; i < support.size(); ++i) where[support[i]] = static_cast<int>(i);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int c : support)
+        for (SparseMatrix::InnerIterator it(full.extraDamping, c); it; ++it)
+            if (where[it.row()] >= 0) t.emplace_back(where[it.row()], where[c], it.value());
+    SparseMatrix Cs(static_cast<Eigen::Index>(support.size()),
+                    static_cast<Eigen::Index>(support.size()));
+    Cs.setFromTriplets(t.begin(), t.end());
+    const Eigen::MatrixXd Pd = basis.rows(support) * Y.leftCols(nd);
+    red.damping += symmetric(Pd.transpose() * (Cs * Pd));
+    red.dampingIsDiagonal = false;
+}
+
+// Quasi-static flexibilities = exact full-order static flexibility − the dynamic coordinates'
+// share, so that dynamic + quasi-static statics equal the full order's.
+void fillQuasiStatic(const StaticBlock& s, const Eigen::MatrixXd& U, const Eigen::VectorXd& lambda,
+                     ReducedModel& red) {
+    const int nd = red.dynamicCount;
+    const Eigen::VectorXd invLambdaD = lambda.head(nd).cwiseInverse();
+    const Eigen::MatrixXd Ud = U.leftCols(nd);
+    red.quasiStaticRailFlexibility =
+        symmetric(s.railFlexibility - Ud * invLambdaD.asDiagonal() * Ud.transpose());
+    if (!red.probes.empty()) {
+        red.quasiStaticProbeStressZZ =
+            s.probeStaticStress -
+            red.probeStressZZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+        red.quasiStaticProbeDisplacementZ =
+            s.probeStaticUz -
+            red.probeDisplacementZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+    } else {
+        const Eigen::Index m0 = s.Q0.cols();
+        red.quasiStaticProbeStressZZ.resize(0, m0);
+        red.quasiStaticProbeDisplacementZ.resize(0, m0);
+    }
+}
+
+// Step 4: the reduced model from the Ritz pairs (λ, Y) of [Q0 | Z].
+ReducedModel assembleReducedModel(const FullModel& full, const StaticBlock& s,
+                                  const RitzBasis& basis, const Eigen::VectorXd& lambda,
+                                  const Eigen::MatrixXd& Y, const ReductionSettings& settings) {
+    ReducedModel red;
+    red.omegaSquared = lambda;
+    red.dynamicCount =
+        dynamicCoordinateCount(lambda, settings.dynamicCutoffHz, settings.cutoffGapWindow);
+    const Eigen::MatrixXd U = basis.rows(s.loaded) * Y; // rail DOFs × m, railDofIndex order
+    fillRails(full, U, red);
+    red.probes = full.probes;
+    if (!full.probes.empty()) {
+        red.probeStressZZRows = basis.recovered(full.probeStressZZ) * Y;
+        red.probeDisplacementZRows = basis.recovered(s.uzRecovery) * Y;
+    } else {
+        red.probeStressZZRows.resize(0, basis.m);
+        red.probeDisplacementZRows.resize(0, basis.m);
+    }
+    fillDamping(full, basis, Y, lambda, red);
+    fillQuasiStatic(s, U, lambda, red);
+    return red;
+}
+
 } // namespace
 
 std::string ReductionSettings::describe() const {
@@ -203,326 +569,43 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         throw NumericalError("reduceModel: K is " + std::to_string(full.stiffness.rows()) +
                              " and M " + std::to_string(full.mass.rows()) + " rows, dofCount " +
                              std::to_string(n));
-    const std::vector<int> loaded = railLoadDofs(full);
-    const Eigen::Index m0 = static_cast<Eigen::Index>(loaded.size());
-
-    // 1. Static block X0 = K⁻¹ F, F = unit loads on the rail-node DOFs, each solve refined
-    //    (track/refined_solve.h).
+    // 1. Static block.
     auto t0 = Clock::now();
     SparseCholesky kFactor;
     kFactor.factorize(full.stiffness);
     stats.factorSeconds = secondsSince(t0);
     stats.factorBytes = kFactor.factorBytes();
     t0 = Clock::now();
-    Eigen::MatrixXd X0(n, m0);
-    {
-        Eigen::MatrixXd F, Xc;
-        for (Eigen::Index c0 = 0; c0 < m0; c0 += chunkColumns) {
-            const Eigen::Index k = std::min(chunkColumns, m0 - c0);
-            F.setZero(n, k);
-            for (Eigen::Index j = 0; j < k; ++j) F(loaded[c0 + j], j) = 1.0;
-            stats.refinementSteps += solveRefined(kFactor, full.stiffness, F, Xc);
-            X0.middleCols(c0, k) = Xc;
-        }
-    }
-    // Full-order static flexibility at the rail DOFs, G_F = Fᵀ K⁻¹ F (exact, symmetric), and
-    // the full-order static probe response to each unit rail-node load.
-    const Eigen::MatrixXd railFlexibility = symmetric(selectRows(X0, loaded));
-    const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
-    SparseMatrix uzRecovery;
-    Eigen::MatrixXd probeStaticStress, probeStaticUz;
-    if (probes > 0) {
-        // The uz rows of the probe displacement matrix (rows 3p + 2).
-        SparseMatrix pick(probes, full.probeDisplacement.rows());
-        for (Eigen::Index p = 0; p < probes; ++p) pick.insert(p, 3 * p + 2) = 1.0;
-        uzRecovery = pick * full.probeDisplacement;
-        probeStaticStress = full.probeStressZZ * X0;
-        probeStaticUz = uzRecovery * X0;
-    }
-
-    // The basis holds, in place of X0, an M-orthonormal basis of the same span solved for
-    // directly: Q0 = K⁻¹ (F W). The static responses to neighbouring rail-node loads are nearly
-    // parallel (the mass Gram of the unit-M-norm columns has a condition number of order 1e11
-    // on the test tracks), so X0 in double precision fixes its own span only to about 1e-10,
-    // and any combination of its columns (Gram–Schmidt against it, Rayleigh–Ritz with its
-    // Gram) loses as much; the Krylov blocks grown from it amplify that by orders of magnitude
-    // (docs/reduction.md, "Reproducibility"). Q0's columns are solved for one by one, each to
-    // working precision, and are nearly orthogonal, so their span is as accurate as a solve.
-    // W: Cholesky-QR of X0 in the M inner product after scaling its columns to unit M-norm
-    // (Q = X0 D U⁻¹ with (X0 D)ᵀ M (X0 D) = UᵀU); the same W applied to F, solved, and one
-    // more Cholesky-QR pass of the nearly orthonormal result restores orthonormality to
-    // round-off (the pair is CholeskyQR2: Fukaya, Nakatsukasa, Yanagisawa, Yamamoto 2014).
-    Eigen::MatrixXd W;
-    {
-        const Eigen::VectorXd norms = symmetric(gram(full.mass, X0, X0)).diagonal().cwiseSqrt();
-        for (Eigen::Index j = 0; j < m0; ++j) X0.col(j) /= norms[j];
-        W = norms.cwiseInverse().asDiagonal();
-        massGramFactor(full.mass, X0).matrixU().solveInPlace<Eigen::OnTheRight>(W);
-    }
-    {
-        Eigen::MatrixXd FW, Xc;
-        for (Eigen::Index c0 = 0; c0 < m0; c0 += chunkColumns) {
-            const Eigen::Index k = std::min(chunkColumns, m0 - c0);
-            FW.setZero(n, k);
-            for (Eigen::Index i = 0; i < m0; ++i) FW.row(loaded[i]) = W.row(i).segment(c0, k);
-            stats.refinementSteps += solveRefined(kFactor, full.stiffness, FW, Xc);
-            X0.middleCols(c0, k) = Xc;
-        }
-        const Eigen::LLT<Eigen::MatrixXd> chol = massGramFactor(full.mass, X0);
-        chol.matrixU().solveInPlace<Eigen::OnTheRight>(X0);
-        chol.matrixU().solveInPlace<Eigen::OnTheRight>(W);
-    }
-    // K Q0 = F W, so Q0ᵀ K Q0 = (rows of Q0 at the loaded DOFs)ᵀ W: K's projection without a
-    // sparse product (K's largest entries, the fasteners' roll springs, are 1e5 times its
-    // median diagonal entry; in a product they would swamp the soil's share in round-off).
-    const Eigen::MatrixXd K00 = symmetric(selectRows(X0, loaded).transpose() * W);
-    stats.staticVectors = static_cast<int>(m0);
+    const StaticBlock s = staticBlock(full, kFactor, stats);
     stats.staticSolveSeconds = secondsSince(t0);
-    t0 = Clock::now();
 
-    // 2. Krylov blocks, at each shift σ_j = (2π f_j)²: X ← (K − σ_j M)⁻¹ M X. Shift 0 is the
-    //    classical load-dependent Ritz sequence; shifts inside the band make the basis
-    //    reproduce the frequency response there (rational Krylov: Ruhe 1994), which shift 0
-    //    alone approaches only slowly when the spectrum below the band is dense.
-    std::vector<Eigen::MatrixXd> Z;
+    // 2. Krylov blocks.
+    t0 = Clock::now();
     std::vector<double> shifts = settings.shiftFrequenciesHz;
     if (shifts.empty()) shifts.push_back(0.0);
-    if (settings.krylovBlocks > 0 && settings.krylovBlockSize > 0) {
-        // Start: the lowest Ritz vectors of the static block (most of the dynamic content).
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(K00);
-        if (ritz0.info() != Eigen::Success)
-            throw NumericalError("reduceModel: Rayleigh–Ritz of the static block failed");
-        const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, m0);
-        // Work space of one block: R (n × block size) and chunk temporaries. The start of a
-        // block is the previous block, read where it is stored in Z (no copy).
-        Eigen::MatrixXd R, MS;
-        // start points into Z: no reallocation of Z while a block reads it.
-        Z.reserve(static_cast<size_t>(settings.krylovBlocks) * shifts.size());
-        for (double fHz : shifts) {
-            if (!(fHz >= 0.0) || !std::isfinite(fHz))
-                throw NumericalError("reduceModel: shift frequency " + formatValue(fHz) +
-                                     " Hz; expected a finite value ≥ 0");
-            const double sigma = std::pow(2.0 * M_PI * fHz, 2);
-            SparseCholesky shifted(SparseCholesky::Kind::indefinite);
-            const SparseCholesky* solver = &kFactor;
-            if (sigma > 0.0) {
-                const auto tf = Clock::now();
-                shifted.factorize(SparseMatrix(full.stiffness - sigma * full.mass));
-                stats.shiftFactorSeconds += secondsSince(tf);
-                stats.shiftFactorBytes = std::max(stats.shiftFactorBytes, shifted.factorBytes());
-                solver = &shifted;
-            }
-            // The first block starts from X0 V (V: the lowest Ritz vectors of the static
-            // block), formed chunk by chunk inside M X0 V, never as a whole n × b0 matrix.
-            const Eigen::MatrixXd V0 = ritz0.eigenvectors().leftCols(b0);
-            const Eigen::MatrixXd* start = nullptr;
-            for (int block = 0; block < settings.krylovBlocks; ++block) {
-                const Eigen::Index cols = start ? start->cols() : b0;
-                R.resize(n, cols);
-                Eigen::MatrixXd S;
-                for (Eigen::Index c0 = 0; c0 < cols; c0 += chunkColumns) {
-                    const Eigen::Index k = std::min(chunkColumns, cols - c0);
-                    if (start) {
-                        R.middleCols(c0, k).noalias() = full.mass * start->middleCols(c0, k);
-                    } else {
-                        S.resize(n, k);
-                        assignTallProduct(S, X0, V0.middleCols(c0, k));
-                        R.middleCols(c0, k).noalias() = full.mass * S;
-                    }
-                }
-                if (sigma > 0.0) MS = R; // kept for the residual check below
-                solver->solveInPlace(R);
-                if (sigma > 0.0) {
-                    // No pivoting in the indefinite factor: check the residual of the solve.
-                    const double res = (full.stiffness * R - sigma * (full.mass * R) - MS).norm();
-                    if (!(res <= 1e-6 * MS.norm()))
-                        throw NumericalError("reduceModel: shifted solve at " + formatValue(fHz) +
-                                             " Hz has relative residual " +
-                                             formatValue(res / MS.norm()) +
-                                             " (unstable LDLᵀ pivots); choose another shift");
-                }
-                MS.resize(0, 0);
-                // Unit M-norm columns, so residual norms below are fractions of the original.
-                const Eigen::VectorXd norms = gram(full.mass, R, R).diagonal().cwiseSqrt();
-                for (Eigen::Index j = 0; j < R.cols(); ++j) R.col(j) /= norms[j];
-                // Classical Gram–Schmidt twice is enough for orthogonality to round-off
-                // (Giraud, Langou, Rozložník 2005).
-                orthogonalise(full.mass, X0, Z, R);
-                orthogonalise(full.mass, X0, Z, R);
-                // Principal directions of what is left; drop those below the tolerance.
-                Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> residual(
-                    symmetric(gram(full.mass, R, R)));
-                const Eigen::VectorXd& sigmaR = residual.eigenvalues(); // increasing
-                const double floor = settings.deflationTolerance * settings.deflationTolerance;
-                Eigen::Index keep = 0;
-                while (keep < sigmaR.size() && sigmaR[sigmaR.size() - 1 - keep] > floor &&
-                       keep < settings.krylovBlockSize)
-                    ++keep;
-                stats.deflatedVectors += static_cast<int>(R.cols() - keep);
-                if (keep == 0) break;
-                const Eigen::MatrixXd V = residual.eigenvectors().rightCols(keep);
-                const Eigen::VectorXd sc = sigmaR.tail(keep).cwiseSqrt().cwiseInverse();
-                multiplyInPlace(R, V * sc.asDiagonal());
-                Eigen::MatrixXd Znew = std::move(R);
-                R = Eigen::MatrixXd();
-                // One more pass and a Cholesky-QR: the kept directions were small residuals,
-                // so restore orthogonality and unit M-norm to round-off.
-                orthogonalise(full.mass, X0, Z, Znew);
-                const Eigen::LLT<Eigen::MatrixXd> zz(symmetric(gram(full.mass, Znew, Znew)));
-                if (zz.info() != Eigen::Success) {
-                    // Only round-off was left (the space is exhausted): end this sequence.
-                    stats.deflatedVectors += static_cast<int>(Znew.cols());
-                    break;
-                }
-                zz.matrixU().solveInPlace<Eigen::OnTheRight>(Znew);
-                stats.krylovVectors += static_cast<int>(Znew.cols());
-                Z.push_back(std::move(Znew));
-                start = &Z.back();
-                ++stats.krylovBlocksDone;
-            }
-        }
-    }
+    const std::vector<Eigen::MatrixXd> Z = krylovBlocks(full, kFactor, s, shifts, settings, stats);
     stats.krylovSeconds = secondsSince(t0);
     kFactor = SparseCholesky(); // no more solves: release the factor before Rayleigh–Ritz
 
-    // 3. Rayleigh–Ritz on [Q0 | Z]. The basis is M-orthonormal to round-off (above), so the
-    //    projected mass matrix is the identity and only K needs products. The blocks are kept
-    //    apart (no n × m copy of the basis).
+    // 3. Rayleigh–Ritz on [Q0 | Z].
     t0 = Clock::now();
-    Eigen::Index mz = 0;
-    std::vector<Eigen::Index> zOffset;
-    for (const auto& z : Z) {
-        zOffset.push_back(mz);
-        mz += z.cols();
-    }
-    const Eigen::Index m = m0 + mz;
-    Eigen::MatrixXd Kr = Eigen::MatrixXd::Zero(m, m);
-    Kr.topLeftCorner(m0, m0) = K00;
-    if (mz > 0) {
-        Eigen::MatrixXd KZ;
-        for (size_t b = 0; b < Z.size(); ++b) {
-            const Eigen::MatrixXd& zb = Z[b];
-            // Q0ᵀ K Z = (K Q0)ᵀ Z = Wᵀ Fᵀ Z: rows of Z at the loaded DOFs.
-            Kr.block(0, m0 + zOffset[b], m0, zb.cols()) = W.transpose() * selectRows(zb, loaded);
-            for (Eigen::Index c0 = 0; c0 < zb.cols(); c0 += chunkColumns) {
-                const Eigen::Index k = std::min(chunkColumns, zb.cols() - c0);
-                KZ.noalias() = full.stiffness * zb.middleCols(c0, k);
-                for (size_t a = 0; a <= b; ++a)
-                    Kr.block(m0 + zOffset[a], m0 + zOffset[b] + c0, Z[a].cols(), k).noalias() =
-                        Z[a].transpose() * KZ;
-            }
-        }
-        Kr = Eigen::MatrixXd(Kr.selfadjointView<Eigen::Upper>());
-    }
-    Kr = symmetric(Kr);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Kr);
+    const RitzBasis basis(s.Q0, Z);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(projectedStiffness(full, s, basis));
     if (ritz.info() != Eigen::Success)
-        throw NumericalError("reduceModel: final Rayleigh–Ritz (" + std::to_string(m) +
+        throw NumericalError("reduceModel: final Rayleigh–Ritz (" + std::to_string(basis.m) +
                              " vectors) failed: the basis is numerically dependent");
     const Eigen::VectorXd lambda = ritz.eigenvalues();
     const Eigen::MatrixXd& Y = ritz.eigenvectors(); // Yᵀ Y = I, Yᵀ Kr Y = diag(λ)
     if (lambda[0] <= 0.0)
         throw NumericalError("reduceModel: non-positive Ritz value " + formatValue(lambda[0]));
 
-    // Rows of Φ = [Q0 | Z] Y at a set of DOFs (Q0 is held in X0).
-    auto basisRows = [&](const std::vector<int>& dofs) {
-        Eigen::MatrixXd B(static_cast<Eigen::Index>(dofs.size()), m);
-        B.leftCols(m0) = selectRows(X0, dofs);
-        for (size_t b = 0; b < Z.size(); ++b)
-            B.middleCols(m0 + zOffset[b], Z[b].cols()) = selectRows(Z[b], dofs);
-        return B;
-    };
-    // S Φ for a sparse recovery matrix S (rows × n).
-    auto recoveryRows = [&](const SparseMatrix& S) {
-        Eigen::MatrixXd B(S.rows(), m);
-        B.leftCols(m0) = S * X0;
-        for (size_t b = 0; b < Z.size(); ++b)
-            B.middleCols(m0 + zOffset[b], Z[b].cols()) = S * Z[b];
-        return B;
-    };
-
-    ReducedModel red;
-    red.omegaSquared = lambda;
-    red.dynamicCount =
-        dynamicCoordinateCount(lambda, settings.dynamicCutoffHz, settings.cutoffGapWindow);
-    const int nd = red.dynamicCount;
-
-    const Eigen::MatrixXd U = basisRows(loaded) * Y; // rail DOFs × m, railDofIndex order
-    int offset = 0;
-    for (int r = 0; r < 2; ++r) {
-        const RailDofs& src = full.rails[r];
-        ReducedModel::Rail& dst = red.rails[r];
-        const int nodes = static_cast<int>(src.x.size());
-        dst.y = src.y;
-        dst.zTop = src.zTop;
-        dst.x = src.x;
-        dst.uzRows.resize(nodes, m);
-        dst.thetaYRows.resize(nodes, m);
-        for (int i = 0; i < nodes; ++i) {
-            dst.uzRows.row(i) = U.row(offset + 2 * i);
-            dst.thetaYRows.row(i) = U.row(offset + 2 * i + 1);
-        }
-        offset += 2 * nodes;
-    }
-
-    red.probes = full.probes;
-    if (probes > 0) {
-        red.probeStressZZRows = recoveryRows(full.probeStressZZ) * Y;
-        red.probeDisplacementZRows = recoveryRows(uzRecovery) * Y;
-    } else {
-        red.probeStressZZRows.resize(0, m);
-        red.probeDisplacementZRows.resize(0, m);
-    }
-
-    // Damping of the dynamic coordinates: Rayleigh part is diagonal in the Ritz basis, and so
-    // is the constant-ratio form, 2 ζ ω_i on each coordinate.
-    red.damping = Eigen::MatrixXd::Zero(nd, nd);
-    for (int i = 0; i < nd; ++i)
-        red.damping(i, i) = full.constantDampingRatio > 0.0
-                                ? 2.0 * full.constantDampingRatio * std::sqrt(lambda[i])
-                                : full.rayleighAlpha + full.rayleighBeta * lambda[i];
-    red.dampingIsDiagonal = true;
-    if (nd > 0 && full.extraDamping.nonZeros() > 0) {
-        const std::vector<int> support = columnSupport(full.extraDamping);
-        if (!support.empty()) {
-            // Φ_dᵀ C_extra Φ_d using only the DOFs C_extra touches.
-            std::vector<int> where(static_cast<size_t>(n), -1);
-            for (size_t i = 0; i < support.size(); ++i) where[support[i]] = static_cast<int>(i);
-            std::vector<Eigen::Triplet<double>> t;
-            for (int c : support)
-                for (SparseMatrix::InnerIterator it(full.extraDamping, c); it; ++it)
-                    if (where[it.row()] >= 0) t.emplace_back(where[it.row()], where[c], it.value());
-            SparseMatrix Cs(static_cast<Eigen::Index>(support.size()),
-                            static_cast<Eigen::Index>(support.size()));
-            Cs.setFromTriplets(t.begin(), t.end());
-            const Eigen::MatrixXd Pd = basisRows(support) * Y.leftCols(nd);
-            red.damping += symmetric(Pd.transpose() * (Cs * Pd));
-            red.dampingIsDiagonal = false;
-        }
-    }
-
-    // Quasi-static flexibilities = exact static flexibility − dynamic coordinates' share.
-    const Eigen::VectorXd invLambdaD = lambda.head(nd).cwiseInverse();
-    const Eigen::MatrixXd Ud = U.leftCols(nd);
-    red.quasiStaticRailFlexibility =
-        symmetric(railFlexibility - Ud * invLambdaD.asDiagonal() * Ud.transpose());
-    if (probes > 0) {
-        red.quasiStaticProbeStressZZ =
-            probeStaticStress -
-            red.probeStressZZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
-        red.quasiStaticProbeDisplacementZ =
-            probeStaticUz -
-            red.probeDisplacementZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
-    } else {
-        red.quasiStaticProbeStressZZ.resize(0, m0);
-        red.quasiStaticProbeDisplacementZ.resize(0, m0);
-    }
-
+    // 4. Split, recovery, damping and quasi-static part.
+    ReducedModel red = assembleReducedModel(full, s, basis, lambda, Y, settings);
     red.hash = reducedModelDefinition(full.definition, settings).key;
-    red.method = "load-dependent Ritz, " + std::to_string(m0) + " static + " +
-                 std::to_string(stats.krylovVectors) + " Krylov (" +
-                 std::to_string(Z.size()) + " blocks at " + std::to_string(shifts.size()) +
-                 " shifts), " + std::to_string(nd) +
+    red.method = "load-dependent Ritz, " + std::to_string(s.Q0.cols()) + " static + " +
+                 std::to_string(stats.krylovVectors) + " Krylov (" + std::to_string(Z.size()) +
+                 " blocks at " + std::to_string(shifts.size()) + " shifts), " +
+                 std::to_string(red.dynamicCount) +
                  " dynamic <= " + formatValue(settings.dynamicCutoffHz) + " Hz";
     stats.rayleighRitzSeconds = secondsSince(t0);
     stats.totalSeconds = secondsSince(tStart);
