@@ -18,3 +18,7 @@ foreach(t test_vehicles_description test_vehicles_train test_vehicles_frequencie
     test_vehicles_shared_parts test_vehicles_consist)
   target_compile_options(${t} PRIVATE -UNDEBUG)
 endforeach()
+# The friction-wedge element's force law.
+trackbed_add_gtest(test_vehicles_friction_wedge LABEL unit SOURCES test_friction_wedge.cpp
+  LIBRARIES trackbed_vehicles)
+target_compile_options(test_vehicles_friction_wedge PRIVATE -UNDEBUG)
