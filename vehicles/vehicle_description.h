@@ -1,11 +1,14 @@
 // VehicleDescription: one rail vehicle (car body, two bogies, four wheelsets, primary and
-// secondary suspension) as read from a URDF file with rail tags (docs/vehicles.md).
+// secondary suspension, friction wedges if any) as read from a URDF file with rail tags
+// (docs/vehicles.md).
 //
 // Frame: the car frame. Origin at the car's centre (midway between the bogie centres) at
 // rail-top level; x forward (running direction), y left, z up. Positions are those of the
 // design configuration, in which every wheel's lowest point is on an undeflected rail top
 // (z = 0). Units SI (kg, m, N/m, N·s/m); the axle load is also kept in tonnes as written.
 #pragma once
+
+#include "vehicles/friction_wedge.h"
 
 #include <array>
 #include <string>
@@ -41,6 +44,23 @@ struct SuspensionDescription {
     std::array<double, 3> damping{};                  ///< cx, cy, cz (N·s/m)
 };
 
+/// The friction wedges at one bogie side (friction_wedge.h), acting between the car body
+/// (parent: it stands for the bolster, whose mass the lumped bogie carries; the secondary
+/// springs join the same two bodies) and a bogie (child: its side frame) at `at`, the same
+/// material point of both in the design configuration.
+struct FrictionWedgeDescription {
+    int parent = -1;                                  ///< index into VehicleDescription::bodies
+    int child = -1;
+    std::array<double, 3> at{};                       ///< car frame (m)
+    /// As written. For variable damping springDeflection is 0 here: the wedge springs deflect
+    /// with their spring nest, whose static deflection comes from the statics
+    /// (makeFrictionWedge(), friction_wedge_stability.h).
+    FrictionWedgeParameters wedge;
+    /// Variable damping: index into VehicleDescription::suspensions of the spring nest the
+    /// wedges stand in (same bodies, same `at`); −1 for constant damping.
+    int springNest = -1;
+};
+
 /// Rail data of one wheelset.
 struct WheelsetDescription {
     int body = -1;                                    ///< index into VehicleDescription::bodies
@@ -66,6 +86,8 @@ struct VehicleDescription {
     std::array<WheelsetDescription, 4> wheelsets{};
     /// Primary elements of wheelset i have child 3 + i; secondary elements child 1 or 2.
     std::vector<SuspensionDescription> suspensions;
+    /// Friction wedges, in the order written (none for a purely viscous suspension).
+    std::vector<FrictionWedgeDescription> frictionWedges;
 
     double totalMass() const;
     /// Bogie index (1 front, 2 rear) that carries wheelset i (0..3).

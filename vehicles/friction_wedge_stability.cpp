@@ -1,0 +1,108 @@
+// The friction wedges' damping rate bound; see friction_wedge_stability.h.
+#include "vehicles/friction_wedge_stability.h"
+
+#include <Eigen/Dense>
+
+#include <cassert>
+#include <cmath>
+#include <vector>
+
+namespace trackbed::vehicles {
+
+FrictionWedge makeFrictionWedge(const VehicleDescription& v, const StaticLoads& loads, int index) {
+    const FrictionWedgeDescription& w = v.frictionWedges.at(static_cast<size_t>(index));
+    FrictionWedgeParameters p = w.wedge;
+    if (p.damping == WedgeDamping::Variable) {
+        assert(w.springNest >= 0);
+        const size_t nest = static_cast<size_t>(w.springNest);
+        p.springDeflection = loads.suspensionPreload.at(nest) / v.suspensions.at(nest).stiffness[2];
+    }
+    return FrictionWedge(p);
+}
+
+namespace {
+
+// One station direction of one wedge element: the rows of J for the bodies it acts on.
+struct StationDirection {
+    int wedge = 0;
+    double damping = 0.0; ///< c_k (N·s/m)
+    struct OnBody {
+        int body = 0;
+        double sign = 0.0;        ///< +1 child, −1 parent
+        Eigen::Vector3d e, arm;   ///< direction, and r × e (r from the centre of mass)
+    };
+    std::vector<OnBody> bodies;
+};
+
+struct BodyInverseMass {
+    double inverseMass = 0.0;
+    Eigen::Matrix3d inverseInertia;
+    Eigen::Vector3d centreOfMass;
+};
+
+} // namespace
+
+FrictionDampingRate calcFrictionDampingRate(const VehicleDescription& v, const StaticLoads& loads) {
+    std::vector<double> slopes;
+    for (size_t k = 0; k < v.frictionWedges.size(); ++k) {
+        const FrictionWedge wedge = makeFrictionWedge(v, loads, static_cast<int>(k));
+        // Twice the static spring force: compressed by the static deflection once more.
+        slopes.push_back(wedge.calcLargestSlipDamping(wedge.getParameters().springDeflection));
+    }
+    return calcDampingRateBound(v, slopes);
+}
+
+FrictionDampingRate calcDampingRateBound(const VehicleDescription& v, const std::vector<double>& slopes) {
+    assert(slopes.size() == v.frictionWedges.size());
+    FrictionDampingRate out;
+    if (v.frictionWedges.empty()) return out;
+    std::vector<BodyInverseMass> bodies;
+    for (const RigidBodyDescription& b : v.bodies) {
+        BodyInverseMass m;
+        m.inverseMass = 1.0 / b.mass;
+        Eigen::Matrix3d inertia;
+        const auto& i = b.inertia;
+        inertia << i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2];
+        m.inverseInertia = inertia.inverse();
+        for (int k = 0; k < 3; ++k) m.centreOfMass[k] = b.designPosition[k] + b.centreOfMass[k];
+        bodies.push_back(m);
+    }
+    std::vector<StationDirection> rows;
+    for (size_t k = 0; k < v.frictionWedges.size(); ++k) {
+        const FrictionWedgeDescription& w = v.frictionWedges[k];
+        const double c = slopes[k];
+        const Eigen::Vector3d at(w.at[0], w.at[1], w.at[2]);
+        for (const Eigen::Vector3d& e : {Eigen::Vector3d::UnitY().eval(), Eigen::Vector3d::UnitZ().eval()}) {
+            StationDirection row;
+            row.wedge = static_cast<int>(k);
+            row.damping = c;
+            for (const auto& [body, sign] : {std::pair{w.child, 1.0}, std::pair{w.parent, -1.0}}) {
+                const Eigen::Vector3d r = at - bodies[static_cast<size_t>(body)].centreOfMass;
+                row.bodies.push_back({body, sign, e, r.cross(e)});
+            }
+            rows.push_back(row);
+        }
+    }
+    // Inverse-mass coupling J_i M⁻¹ J_jᵀ through the bodies the two rows share.
+    auto coupling = [&](const StationDirection& a, const StationDirection& b) {
+        double sum = 0.0;
+        for (const auto& x : a.bodies)
+            for (const auto& y : b.bodies) {
+                if (x.body != y.body) continue;
+                const BodyInverseMass& m = bodies[static_cast<size_t>(x.body)];
+                sum += x.sign * y.sign * (m.inverseMass * x.e.dot(y.e) + x.arm.dot(m.inverseInertia * y.arm));
+            }
+        return sum;
+    };
+    for (const StationDirection& a : rows) {
+        double rowSum = 0.0;
+        for (const StationDirection& b : rows) rowSum += std::sqrt(a.damping * b.damping) * std::abs(coupling(a, b));
+        if (rowSum > out.rate) {
+            out.rate = rowSum;
+            out.wedge = a.wedge;
+        }
+    }
+    return out;
+}
+
+} // namespace trackbed::vehicles
