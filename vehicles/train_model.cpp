@@ -1,9 +1,12 @@
 #include "vehicles/train_model.h"
 
 #include "common/input_error.h"
+#include "vehicles/friction_wedge_force.h"
+#include "vehicles/friction_wedge_stability.h"
 #include "vehicles/suspension_force.h"
 #include "vehicles/wheel_standin.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace trackbed::vehicles {
@@ -59,6 +62,7 @@ TrainModel buildTrain(SimTK::MultibodySystem& system, SimTK::SimbodyMatterSubsys
     const std::vector<double> centres = consist.carCentreOffsets();
     const double leadOffset = consist.cars.front().vehicle->bodies[3].designPosition[0];
     std::vector<SuspensionElement> elements;
+    std::vector<FrictionWedgeElement> wedges;
     for (size_t c = 0; c < consist.cars.size(); ++c) {
         const VehicleDescription& v = *consist.cars[c].vehicle;
         CarInTrain car;
@@ -113,11 +117,28 @@ TrainModel buildTrain(SimTK::MultibodySystem& system, SimTK::SimbodyMatterSubsys
             el.preloadOnChild = SimTK::Vec3(0, 0, -car.staticLoads.suspensionPreload[e]);
             elements.push_back(el);
         }
+        for (size_t k = 0; k < v.frictionWedges.size(); ++k) {
+            const FrictionWedgeDescription& w = v.frictionWedges[k];
+            const SimTK::Vec3 at = toVec3(w.at);
+            wedges.push_back(FrictionWedgeElement{mobods[w.parent], mobods[w.child],
+                                                  at - toVec3(v.bodies[w.parent].designPosition),
+                                                  at - toVec3(v.bodies[w.child].designPosition),
+                                                  makeFrictionWedge(v, car.staticLoads, static_cast<int>(k))});
+        }
+        train.frictionDampingRate =
+            std::max(train.frictionDampingRate, calcFrictionDampingRate(v, car.staticLoads).rate);
         train.cars.push_back(std::move(car));
     }
     SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, options.gravity);
     SimTK::Force::Custom suspension(forces, new SuspensionForce(std::move(elements)));
     train.suspensionForce = suspension.getForceIndex();
+    // Only a train with wedges gets the force: a viscous train's system stays as it was.
+    if (!wedges.empty()) {
+        auto* implementation = new FrictionWedgeForce(std::move(wedges));
+        SimTK::Force::Custom friction(forces, implementation); // takes ownership
+        train.frictionWedgeForce = friction.getForceIndex();
+        train.frictionWedges = implementation;
+    }
     if (options.standInSupport) {
         train.standInStiffness = options.standInStiffness;
         train.standInDamping = options.standInDamping;

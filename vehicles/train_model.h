@@ -14,7 +14,8 @@
 // The slider's one mobility is prescribed and is not a degree of freedom: countFreeDof()
 // excludes it. Gravity acts along −z. Suspension: suspension_force.h, preloaded so that the
 // design configuration (all q = 0, every wheel's lowest point at z = 0) is the static
-// equilibrium when each wheel carries its static load. Wheel support: wheel_standin.h when
+// equilibrium when each wheel carries its static load; friction wedges, if the cars have any:
+// friction_wedge_force.h (no force at rest, so the equilibrium is the same). Wheel support: wheel_standin.h when
 // standInSupport is set, otherwise the caller adds the wheel–rail force.
 //
 // Ownership: the Simbody subsystems own the bodies and forces; TrainModel holds handles and
@@ -32,6 +33,8 @@
 #include <vector>
 
 namespace trackbed::vehicles {
+
+class FrictionWedgeForce;
 
 struct TrainOptions {
     double speed = 0.0;            ///< running speed (m/s), ≥ 0
@@ -77,6 +80,13 @@ struct TrainModel {
     std::vector<CarInTrain> cars;
     std::vector<WheelsetInTrain> wheelsets; ///< front to back over the whole train
     SimTK::ForceIndex suspensionForce;
+    SimTK::ForceIndex frictionWedgeForce; ///< invalid when no car has friction wedges
+    /// Its implementation (owned by the force subsystem; null without wedges), for reading
+    /// the force of one element.
+    const FrictionWedgeForce* frictionWedges = nullptr;
+    /// The largest friction damping rate bound of the cars (friction_wedge_stability.h, 1/s):
+    /// for a stability check of the integrator at the step a run takes; 0 without wedges.
+    double frictionDampingRate = 0.0;
     SimTK::ForceIndex standInForce; ///< invalid when built without the stand-in
     double standInStiffness = 0.0, standInDamping = 0.0; ///< as built (N/m, N·s/m per wheel)
 

@@ -28,12 +28,14 @@ const std::map<std::string, std::set<std::string>> kAttributes = {
     {"rail:vehicle", {"type", "axle_load_t", "length", "fixed_axle_spacing", "bogie_centre_distance"}},
     {"rail:wheelset", {"link", "radius", "profile", "contact_half_spacing"}},
     {"rail:suspension", {"stage", "parent", "child", "at", "kx", "ky", "kz", "cx", "cy", "cz"}},
+    {"rail:friction_wedge", {"damping", "parent", "child", "at", "count", "wedge_angle_deg", "mu_column", "mu_slope",
+                             "spring_k", "preload_deflection", "slip_velocity"}},
 };
 const std::map<std::string, std::set<std::string>> kChildren = {
     // rail:include and rail:property are resolved (and removed) by urdf_expansion.cpp before
     // this pass; they are listed so that a misspelt tag's message names them.
-    {"robot", {"link", "joint", "material", "rail:vehicle", "rail:wheelset", "rail:suspension", "rail:include",
-               "rail:property"}},
+    {"robot", {"link", "joint", "material", "rail:vehicle", "rail:wheelset", "rail:suspension",
+               "rail:friction_wedge", "rail:include", "rail:property"}},
     {"link", {"inertial", "visual", "collision"}},
     {"inertial", {"origin", "mass", "inertia"}},
     {"joint", {"parent", "child", "origin"}},
@@ -157,6 +159,45 @@ void recordName(const ExpandedDocument& doc, const TiXmlElement& e, const std::s
                  std::to_string(it->second.line) + ")");
 }
 
+// <rail:friction_wedge>: every attribute read and checked, then the combination
+// (checkFrictionWedge: a wedge that slides), each problem named by its attribute.
+FrictionWedgeTag readFrictionWedge(const ExpandedDocument& doc, const TiXmlElement& e) {
+    FrictionWedgeTag w;
+    FrictionWedgeParameters& p = w.wedge;
+    const std::string damping = required(doc, e, "damping");
+    if (damping != "constant" && damping != "variable") fail(doc, e, "damping", damping, "constant or variable");
+    p.damping = damping == "constant" ? WedgeDamping::Constant : WedgeDamping::Variable;
+    w.parent = required(doc, e, "parent");
+    w.child = required(doc, e, "child");
+    w.at = triple(doc, e, "at");
+    const double count = number(doc, e, "count", true, false);
+    if (count != std::floor(count) || count > 8)
+        fail(doc, e, "count", formatValue(count), "an integer from 1 to 8 (the wedges at one bogie side)");
+    p.count = static_cast<int>(count);
+    const double angle = number(doc, e, "wedge_angle_deg", true, false);
+    p.wedgeAngle = angle * M_PI / 180.0;
+    p.columnFriction = number(doc, e, "mu_column", true, false);
+    p.slopeFriction = number(doc, e, "mu_slope", false, true);
+    p.springStiffness = number(doc, e, "spring_k", true, false);
+    if (p.damping == WedgeDamping::Constant) {
+        p.springDeflection = number(doc, e, "preload_deflection", true, false);
+    } else if (const char* given = e.Attribute("preload_deflection")) {
+        fail(doc, e, "preload_deflection", given,
+             "no preload_deflection for damping=\"variable\" (its wedge springs deflect with the spring nest "
+             "they stand in, by the nest's static deflection)");
+    }
+    if (e.Attribute("slip_velocity")) p.slipVelocity = number(doc, e, "slip_velocity", true, false);
+    const WedgeProblem problem = checkFrictionWedge(p);
+    if (!problem.empty()) {
+        std::string value = required(doc, e, problem.key.c_str());
+        if (problem.key == "wedge_angle_deg")
+            value += " (mu_column " + formatValue(p.columnFriction) + ", mu_slope " + formatValue(p.slopeFriction) + ")";
+        fail(doc, e, problem.key, value, problem.expected);
+    }
+    w.source = doc.where(e);
+    return w;
+}
+
 } // namespace
 
 std::string RailTags::noteFor(const std::vector<std::string>& prefixes) const {
@@ -241,6 +282,8 @@ RailTags readRailTags(const ExpandedDocument& doc) {
                      "a positive vertical stiffness (the element carries static load)");
             s.source = doc.where(e);
             tags.suspensions.push_back(s);
+        } else if (tag == "rail:friction_wedge") {
+            tags.frictionWedges.push_back(readFrictionWedge(doc, e));
         }
     }
     if (!haveVehicle) {

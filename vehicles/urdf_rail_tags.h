@@ -2,12 +2,13 @@
 // (urdf_expansion.h): every element and attribute is checked against the set this project
 // understands, the numbers urdfdom will read are checked to be numbers, link and joint names
 // to be unique, joint types are checked, and the rail tags (rail:vehicle, rail:wheelset,
-// rail:suspension; docs/vehicles.md) are read. urdfdom, which reads the standard part
+// rail:suspension, rail:friction_wedge; docs/vehicles.md) are read. urdfdom, which reads the standard part
 // afterwards, ignores unknown tags silently; this pass is what makes a misspelt tag an error.
 // Every element keeps the file and line it was written at, so a message about a shared part
 // names that part's file. Positions are in the car frame (see vehicle_description.h).
 #pragma once
 
+#include "vehicles/friction_wedge.h"
 #include "vehicles/urdf_expansion.h"
 
 #include <array>
@@ -32,10 +33,19 @@ struct SuspensionTag {
     std::array<double, 3> at{}, stiffness{}, damping{};
     SourceLine source;
 };
+struct FrictionWedgeTag {
+    std::string parent, child;
+    std::array<double, 3> at{};
+    /// Checked (checkFrictionWedge); for variable damping springDeflection is 0 here (the
+    /// nest's static deflection is known only with the vehicle's statics).
+    FrictionWedgeParameters wedge;
+    SourceLine source;
+};
 struct RailTags {
     VehicleTag vehicle;
     std::vector<WheelsetTag> wheelsets;
     std::vector<SuspensionTag> suspensions;
+    std::vector<FrictionWedgeTag> frictionWedges;
     std::map<std::string, SourceLine> linkSource;   ///< where each <link name=…> is written
     std::map<std::string, SourceLine> jointSource;  ///< where each <joint name=…> is written
     /// For a value of a link or joint (or of their sub-elements) that came from a

@@ -1,6 +1,8 @@
 #include "vehicles/vehicle_description.h"
 
 #include "common/input_error.h"
+#include "vehicles/friction_wedge_stability.h"
+#include "vehicles/static_loads.h"
 #include "vehicles/urdf_rail_tags.h"
 
 #include <urdf_parser/urdf_parser.h>
@@ -239,6 +241,79 @@ void addSuspensions(const detail::RailTags& tags, const std::map<std::string, in
     }
 }
 
+// Friction wedges: between the car body and a bogie (where the secondary springs are); a
+// variable-damping wedge stands in a spring nest, the rail:suspension element between the
+// same bodies at the same point, whose kz includes its springs.
+void addFrictionWedges(const detail::RailTags& tags, const std::map<std::string, int>& index, const Context& ctx,
+                       VehicleDescription& d) {
+    for (const auto& w : tags.frictionWedges) {
+        FrictionWedgeDescription e;
+        auto body = [&](const std::string& key, const std::string& link) {
+            auto it = index.find(link);
+            if (it == index.end())
+                ctx.failTag("rail:friction_wedge", w.source, key, "\"" + link + "\"",
+                            "the name of a body link with an <inertial> block");
+            return it->second;
+        };
+        e.parent = body("parent", w.parent);
+        e.child = body("child", w.child);
+        if (e.parent != 0)
+            ctx.failTag("rail:friction_wedge", w.source, "parent", w.parent,
+                        "the car body \"" + d.bodies[0].link + "\" (it stands for the bolster; wedges act where the "
+                        "secondary springs do)");
+        if (d.bodies[e.child].role != BodyRole::Bogie)
+            ctx.failTag("rail:friction_wedge", w.source, "child", w.child, "a bogie (the side frames the wedges bear on)");
+        e.at = w.at;
+        e.wedge = w.wedge;
+        if (e.wedge.damping == WedgeDamping::Variable) {
+            for (size_t k = 0; k < d.suspensions.size(); ++k) {
+                const SuspensionDescription& s = d.suspensions[k];
+                bool same = s.parent == e.parent && s.child == e.child;
+                // The same point written twice: equal to the micrometre.
+                for (int i = 0; i < 3; ++i) same = same && std::abs(s.at[i] - e.at[i]) < 1e-6;
+                if (same) e.springNest = static_cast<int>(k);
+            }
+            std::ostringstream at;
+            at << "\"" << e.at[0] << ' ' << e.at[1] << ' ' << e.at[2] << "\"";
+            if (e.springNest < 0)
+                ctx.failTag("rail:friction_wedge", w.source, "at", at.str(),
+                            "the at of a <rail:suspension> between \"" + w.parent + "\" and \"" + w.child +
+                                "\" (a variable-damping wedge stands in a spring nest and deflects with it)");
+            const double nestKz = d.suspensions[static_cast<size_t>(e.springNest)].stiffness[2];
+            const double wedgeKz = e.wedge.count * e.wedge.springStiffness;
+            if (wedgeKz > nestKz)
+                ctx.failTag("rail:friction_wedge", w.source, "spring_k",
+                            formatValue(e.wedge.springStiffness) + " x count " + std::to_string(e.wedge.count),
+                            "wedge springs stiffer in all than their nest's kz " + formatValue(nestKz) +
+                                " N/m at most (the nest's kz includes them)");
+        }
+        d.frictionWedges.push_back(e);
+    }
+}
+
+// The regularised friction must leave the run loop's integrators stable at the run's step
+// (friction_wedge_stability.h): refuses the wedge whose damping row is the largest, naming the
+// slip velocity that would bring the bound to the limit (the damping scales with 1 / v_s).
+void checkFrictionStability(const detail::RailTags& tags, const Context& ctx, const VehicleDescription& d) {
+    if (d.frictionWedges.empty()) return;
+    const StaticLoads loads = calcStaticLoads(d);
+    const FrictionDampingRate r = calcFrictionDampingRate(d, loads);
+    if (r.rate <= kLargestFrictionDampingRate) return;
+    const detail::FrictionWedgeTag& w = tags.frictionWedges[static_cast<size_t>(r.wedge)];
+    const double vs = w.wedge.slipVelocity;
+    // Rounded up to 3 digits: a value for a person to write into the file.
+    const double needed = vs * r.rate / kLargestFrictionDampingRate;
+    const double scale = std::pow(10.0, std::floor(std::log10(needed)) - 2);
+    std::ostringstream expected;
+    expected << "a slip velocity of at least " << std::ceil(needed / scale) * scale
+             << " m/s (the other wedges' slip velocities scaled alike): at " << vs
+             << " m/s the regularised friction damps the "
+             << "car body and bogies at up to " << std::lround(r.rate) << " 1/s, beyond the "
+             << std::lround(kLargestFrictionDampingRate) << " 1/s at which velocity Verlet stays stable at the run's "
+             << "step " << kFrictionCheckStep << " s (docs/vehicles.md, \"Friction wedges\")";
+    ctx.failTag("rail:friction_wedge", w.source, "slip_velocity", formatValue(vs), expected.str());
+}
+
 // Declared figures against the bodies: a mismatch means the file was edited inconsistently.
 void checkDeclaredFigures(const urdf::ModelInterface& model, const detail::RailTags& tags,
                           const Context& ctx, const VehicleDescription& d) {
@@ -303,7 +378,9 @@ VehicleDescription parseVehicle(const std::string& urdfText, const std::string& 
     BodyRoles roles = assignBodyRoles(tags, links, ctx);
     const std::map<std::string, int> index = addBodies(*model, links, roles, ctx, d);
     addSuspensions(tags, index, roles.wheelTags, ctx, d);
+    addFrictionWedges(tags, index, ctx, d);
     checkDeclaredFigures(*model, tags, ctx, d);
+    checkFrictionStability(tags, ctx, d);
     d.sourceFiles = document.files();
     return d;
 }

@@ -18,12 +18,14 @@ foreach(t test_vehicles_description test_vehicles_train test_vehicles_frequencie
     test_vehicles_shared_parts test_vehicles_consist)
   target_compile_options(${t} PRIVATE -UNDEBUG)
 endforeach()
-# The friction-wedge element: its force law, and its free decay under the run loop's
-# fixed-step integrators (so the test links the framework that holds them) and Simbody's.
+# The friction-wedge element: its force law, its free decay under the run loop's fixed-step
+# integrators (so the test links the framework that holds them) and Simbody's, and its tag.
 trackbed_add_gtest(test_vehicles_friction_wedge LABEL unit SOURCES test_friction_wedge.cpp
   LIBRARIES trackbed_vehicles)
 trackbed_add_gtest(test_vehicles_friction_wedge_decay LABEL unit SOURCES test_friction_wedge_decay.cpp
   LIBRARIES trackbed_vehicles trackbed_framework)
-foreach(t test_vehicles_friction_wedge test_vehicles_friction_wedge_decay)
+trackbed_add_gtest(test_vehicles_friction_wedge_vehicle LABEL unit SOURCES test_friction_wedge_vehicle.cpp
+  LIBRARIES trackbed_vehicles)
+foreach(t test_vehicles_friction_wedge test_vehicles_friction_wedge_decay test_vehicles_friction_wedge_vehicle)
   target_compile_options(${t} PRIVATE -UNDEBUG)
 endforeach()
