@@ -45,6 +45,7 @@ FrictionWedge::FrictionWedge(const FrictionWedgeParameters& parameters) : p_(par
 
 double FrictionWedge::calcSpringForce(double compression) const {
     const double k = p_.count * p_.springStiffness;
+    // P = n k δ_c (constant) or n k (δ0 + d_z) (variable): vehicle-parameters.md §5.1.
     if (p_.damping == WedgeDamping::Constant) return k * p_.springDeflection;
     // A wedge spring cannot pull: beyond its free length the wedge is unloaded.
     return k * std::max(0.0, p_.springDeflection + compression);
@@ -85,7 +86,8 @@ double FrictionWedge::calcCoulombEquivalentDamping(WedgeSliding direction, doubl
     assert(x > 0 && omega > 0);
     double energy = 0.0; // dissipated per cycle (J)
     if (direction == WedgeSliding::Lateral) {
-        // Four strokes of length X against the mean friction (d_z stays 0).
+        // Four strokes of length X against the mean friction (d_z stays 0): E = 4 F̄ X,
+        // closed-forms.md §6.2.
         energy = 4.0 * x * calcCoulombLateralFriction(0.0);
     } else {
         // Each half cycle sweeps d_z over [−X, X] once, compressing then extending:

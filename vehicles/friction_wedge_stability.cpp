@@ -83,7 +83,8 @@ FrictionDampingRate calcDampingRateBound(const VehicleDescription& v, const std:
             rows.push_back(row);
         }
     }
-    // Inverse-mass coupling J_i M⁻¹ J_jᵀ through the bodies the two rows share.
+    // Inverse-mass coupling J_i M⁻¹ J_jᵀ through the bodies the two rows share, for free rigid
+    // bodies: Σ s_i s_j (e_i·e_j / m + (r_i × e_i)ᵀ I⁻¹ (r_j × e_j)), vehicle-parameters.md §5.2.
     auto coupling = [&](const StationDirection& a, const StationDirection& b) {
         double sum = 0.0;
         for (const auto& x : a.bodies)
@@ -94,6 +95,7 @@ FrictionDampingRate calcDampingRateBound(const VehicleDescription& v, const std:
             }
         return sum;
     };
+    // Gershgorin on G_ij = √(c_i c_j) J_i M⁻¹ J_jᵀ (Horn & Johnson, Matrix Analysis, §6.1).
     for (const StationDirection& a : rows) {
         double rowSum = 0.0;
         for (const StationDirection& b : rows) rowSum += std::sqrt(a.damping * b.damping) * std::abs(coupling(a, b));
