@@ -284,8 +284,8 @@ void addFrictionWedges(const detail::RailTags& tags, const std::map<std::string,
             if (wedgeKz > nestKz)
                 ctx.failTag("rail:friction_wedge", w.source, "spring_k",
                             formatValue(e.wedge.springStiffness) + " x count " + std::to_string(e.wedge.count),
-                            "wedge springs stiffer in all than their nest's kz " + formatValue(nestKz) +
-                                " N/m at most (the nest's kz includes them)");
+                            "wedge springs no stiffer in all than their nest's kz " + formatValue(nestKz) +
+                                " N/m (the nest's kz includes them)");
         }
         d.frictionWedges.push_back(e);
     }
