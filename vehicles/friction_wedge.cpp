@@ -105,7 +105,7 @@ double FrictionWedge::calcEquivalentDamping(WedgeSliding direction, double x, do
     assert(x > 0 && omega > 0);
     // The trapezoidal rule converges geometrically for a smooth periodic integrand, at a rate
     // set by the width of its transitions, about v_s / (ω X) in phase (Trefethen & Weideman
-    // 2014, SIAM Review 56(3), Theorem 3.2): 20 points per transition width and at least 4096.
+    // 2014, SIAM Review 56(3)): 20 points per transition width and at least 4096.
     const double ratio = omega * x / p_.slipVelocity;
     const long points = std::clamp(static_cast<long>(std::ceil(40.0 * M_PI * ratio)), 4096L, 1L << 22);
     double sum = 0.0;
