@@ -135,16 +135,10 @@ TEST(TrackDescription, RefusesBadDampingForms) {
 
 using trackbed::formatValue;
 using trackbed::track::testing::withKey;
+using trackbed::track::testing::withoutOptionalMeshKeys;
 
 namespace {
-// The heavy-haul text without the optional height and subdivision keys of [mesh].
-std::string withoutHeightKeys() {
-    std::istringstream in(heavyHaulText());
-    std::string out, line;
-    while (std::getline(in, line))
-        if (line.rfind("height_", 0) != 0 && line.rfind("subdivide", 0) != 0) out += line + "\n";
-    return out;
-}
+std::string withoutHeightKeys() { return withoutOptionalMeshKeys(heavyHaulText()); }
 } // namespace
 
 TEST(TrackDescription, HeightKeysDefaultToTheSizeKeys) {

@@ -122,14 +122,6 @@ std::vector<double> centrelineLevels(const TrackMesh& mesh) {
     return {z.rbegin(), z.rend()};
 }
 
-// The text without the optional [mesh] height and subdivision keys.
-std::string withoutOptionalMeshKeys(const std::string& text) {
-    std::istringstream in(text);
-    std::string out, line;
-    while (std::getline(in, line))
-        if (line.rfind("height_", 0) != 0 && line.rfind("subdivide", 0) != 0) out += line + "\n";
-    return out;
-}
 } // namespace
 
 TEST(TrackMesh, DefaultKeysKeepTheEarlierMesh) {

@@ -17,6 +17,16 @@ inline std::string heavyHaulText() {
     return s.str();
 }
 
+/// The text without the optional [mesh] keys for row heights and subdivision (height_*,
+/// subdivide): the form track files had before those keys.
+inline std::string withoutOptionalMeshKeys(const std::string& text) {
+    std::istringstream in(text);
+    std::string out, line;
+    while (std::getline(in, line))
+        if (line.rfind("height_", 0) != 0 && line.rfind("subdivide", 0) != 0) out += line + "\n";
+    return out;
+}
+
 /// Replaces the value of `key` in table `[table]` (the key must exist there); value "" with
 /// `remove` deletes the line.
 inline std::string withValue(std::string text, const std::string& table, const std::string& key,

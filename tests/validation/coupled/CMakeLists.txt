@@ -1,7 +1,7 @@
 # Coupled-run validation (label validation): the trackbed command on a small test track, and
 # the 30 t study on the default track (labels validation and study: long).
 function(trackbed_add_coupled_validation NAME SOURCE LABELS TIMEOUT)
-  add_executable(${NAME} ${SOURCE} run_helpers.cpp half_space_train.cpp)
+  add_executable(${NAME} ${SOURCE} run_helpers.cpp study_case.cpp half_space_train.cpp)
   target_link_libraries(${NAME} PRIVATE trackbed_track_subgrade_core GTest::gtest GTest::gtest_main
     trackbed_warnings)
   target_compile_definitions(${NAME} PRIVATE

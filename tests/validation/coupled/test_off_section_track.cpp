@@ -22,9 +22,9 @@
 // Needs the default track's reduced model (built once into the shared cache, ~5 min): labels
 // validation and study.
 #include "run_helpers.h"
+#include "study_case.h"
 #include "wheel_load_bands.h"
 
-#include "contact/irregularity_spectra.h"
 #include "framework/api/registry.h"
 #include "framework/run/case_runner.h"
 #include "plugins/track_subgrade/track_subgrade_coupling.h"
@@ -44,28 +44,6 @@ const std::vector<WheelLoadBand> kBands = {{0.5, 5.0}, {5.0, 50.0}, {50.0, 300.0
 // question here, the track is; 15 % is the bound the comparison is held to.
 constexpr double kBound = 0.15;
 
-CaseSpec studyCase() {
-    CaseSpec c;
-    c.id = "30t_100kmh_seed1";
-    c.vehicleFile = std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-30t.urdf";
-    c.cars = 8;
-    c.speedKmh = 100.0;
-    c.axleLoadT = 30.0;
-    c.trackFile = std::string(TRACKBED_SOURCE_DIR) + "/tracks/heavy-haul.toml";
-    // heavy-haul-study's probes (they are part of the reduced model's cache key).
-    const double depths[] = {0.0, 0.35, 0.7, 1.0, 1.4, 1.8, 2.2, 2.6, 3.0,
-                             3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0, 9.0};
-    for (double d : depths) c.probes.push_back({d, 0.0, -1.0, "centreline"});
-    for (double d : depths) c.probes.push_back({d, 0.75, -1.0, "under left rail"});
-    c.outputRateHz = 2000.0;
-    c.timeStep = 2.5e-4;
-    c.irregularity.enabled = true;
-    c.irregularity.fraClass = 6;
-    c.irregularity.satoA = contact::satoCoefficientContinuousAt(6, c.irregularity.lambdaSwitch);
-    c.irregularity.seed = 1;
-    return c;
-}
-
 std::string run(const std::string& name, const std::string& coupling) {
     Registry registry;
     registry.addTrackCoupling("track_subgrade", "FE section and equivalent track",
@@ -75,7 +53,7 @@ std::string run(const std::string& name, const std::string& coupling) {
     RunSettings settings;
     settings.outDir = workDir(name, true);
     settings.cacheDir = workDir("cache_default", false);
-    CaseSpec spec = studyCase();
+    CaseSpec spec = defaultTrackCase30t100();
     spec.coupling = coupling;
     const CaseResult r = runCase(spec, settings, registry, {});
     EXPECT_TRUE(r.ok) << r.error;

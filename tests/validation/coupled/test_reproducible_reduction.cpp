@@ -24,10 +24,10 @@
 //
 // Label validation (builds two default-track models).
 #include "run_helpers.h"
+#include "study_case.h"
 
 #include "round_off_variant.h"
 
-#include "contact/irregularity_spectra.h"
 #include "framework/api/registry.h"
 #include "framework/run/case_runner.h"
 #include "plugins/track_subgrade/reduced_model_source.h"
@@ -53,35 +53,6 @@ namespace {
 
 const std::string kTrack = std::string(TRACKBED_SOURCE_DIR) + "/tracks/heavy-haul.toml";
 
-std::vector<ProbeSpec> studyProbes() {
-    // heavy-haul-study's probes (part of the reduced model's cache key).
-    const double depths[] = {0.0, 0.35, 0.7, 1.0, 1.4, 1.8, 2.2, 2.6, 3.0,
-                             3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0, 9.0};
-    std::vector<ProbeSpec> probes;
-    for (double d : depths) probes.push_back({d, 0.0, -1.0, "centreline"});
-    for (double d : depths) probes.push_back({d, 0.75, -1.0, "under left rail"});
-    return probes;
-}
-
-CaseSpec studyCase() {
-    CaseSpec c;
-    c.id = "30t_100kmh_seed1";
-    c.vehicleFile = std::string(TRACKBED_SOURCE_DIR) + "/vehicles/wagon-30t.urdf";
-    c.cars = 8;
-    c.speedKmh = 100.0;
-    c.axleLoadT = 30.0;
-    c.trackFile = kTrack;
-    c.coupling = "track_subgrade";
-    c.probes = studyProbes();
-    c.outputRateHz = 2000.0;
-    c.timeStep = 2.5e-4;
-    c.irregularity.enabled = true;
-    c.irregularity.fraClass = 6;
-    c.irregularity.satoA = contact::satoCoefficientContinuousAt(6, c.irregularity.lambdaSwitch);
-    c.irregularity.seed = 1;
-    return c;
-}
-
 // The case on the model in `cacheDir`; returns its summary.
 nlohmann::json runOn(const std::string& name, const std::string& cacheDir) {
     Registry registry;
@@ -90,7 +61,7 @@ nlohmann::json runOn(const std::string& name, const std::string& cacheDir) {
     RunSettings settings;
     settings.outDir = workDir(name, true);
     settings.cacheDir = cacheDir;
-    const CaseResult r = runCase(studyCase(), settings, registry, {});
+    const CaseResult r = runCase(defaultTrackCase30t100(), settings, registry, {});
     EXPECT_TRUE(r.ok) << r.error;
     return readJson(r.folder + "/summary.json");
 }
@@ -98,7 +69,7 @@ nlohmann::json runOn(const std::string& name, const std::string& cacheDir) {
 // Builds models A and B (step 1) into two fresh cache folders; returns them.
 std::pair<std::string, std::string> buildModels() {
     const track::TrackDescription desc = track::readTrackDescription(kTrack);
-    const std::vector<track::ProbePoint> points = track_subgrade::placeProbes(desc, studyProbes());
+    const std::vector<track::ProbePoint> points = track_subgrade::placeProbes(desc, heavyHaulStudyProbes());
     const track::ReductionSettings settings = track_subgrade::couplingReductionSettings();
     const std::string key = track::reducedModelDefinition(desc, points, settings).key;
     const std::string dirA = workDir("reproducible_cache_a", true);
