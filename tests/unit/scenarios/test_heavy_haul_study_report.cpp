@@ -135,6 +135,17 @@ CaseResult finishedCase(double speedKmh, double depth, double sigmaKPa) {
     return r;
 }
 
+// The study's 30 t, 100 km/h depth table: TRACKBED_TEST_STUDY_REFERENCE if set (the installed
+// copy, for the out-of-tree run), else the source tree's.
+bool studyTableOverridden() { return std::getenv("TRACKBED_TEST_STUDY_REFERENCE") != nullptr; }
+
+fs::path studyDepthTable() {
+    const char* tableOverride = std::getenv("TRACKBED_TEST_STUDY_REFERENCE");
+    return tableOverride != nullptr
+               ? fs::path(tableOverride)
+               : fs::path(TRACKBED_SOURCE_DIR) / "scenarios/heavy-haul-study/reference/depth_profile_30t_100kmh.csv";
+}
+
 } // namespace
 
 TEST(HeavyHaulStudyReport, FindsTheStudysTablesBesideThePlugin) {
@@ -142,18 +153,14 @@ TEST(HeavyHaulStudyReport, FindsTheStudysTablesBesideThePlugin) {
     std::unique_ptr<Scenario> study = loadStudy(host);
     ParameterSet params(study->parameters());
 
-    const char* tableOverride = std::getenv("TRACKBED_TEST_STUDY_REFERENCE");
-    const fs::path sourceTable =
-        tableOverride != nullptr
-            ? fs::path(tableOverride)
-            : fs::path(TRACKBED_SOURCE_DIR) / "scenarios/heavy-haul-study/reference/depth_profile_30t_100kmh.csv";
+    const fs::path sourceTable = studyDepthTable();
     const std::vector<std::string> studyRow = firstDataRow(sourceTable);
     ASSERT_GE(studyRow.size(), 2u) << sourceTable;
     const double depth = std::stod(studyRow[0]);
     const double studyStress = std::stod(studyRow[1]);
 
     const fs::path out = fs::path(TRACKBED_BINARY_DIR) / "tests/unit/scenarios" /
-                         (tableOverride != nullptr ? "study_report_installed" : "study_report_build_tree");
+                         (studyTableOverridden() ? "study_report_installed" : "study_report_build_tree");
     fs::remove_all(out);
     fs::create_directories(out);
     study->report(params, {finishedCase(5, depth, 20.0), finishedCase(100, depth, 40.0)}, out.string());
@@ -214,11 +221,7 @@ TEST(HeavyHaulStudyReport, ResolvedMaximumWithItsBandAndBeyondBandMarked) {
     PluginHost host;
     std::unique_ptr<Scenario> study = loadStudy(host);
     ParameterSet params(study->parameters());
-    const char* tableOverride = std::getenv("TRACKBED_TEST_STUDY_REFERENCE");
-    const fs::path studyTable =
-        tableOverride != nullptr
-            ? fs::path(tableOverride)
-            : fs::path(TRACKBED_SOURCE_DIR) / "scenarios/heavy-haul-study/reference/depth_profile_30t_100kmh.csv";
+    const fs::path studyTable = studyDepthTable();
     const std::string studyDepth = firstDataRow(studyTable).at(0); // the study's first depth, 0.00
     const double d0 = std::stod(studyDepth);
     ASSERT_EQ(d0, 0.0) << studyTable;
@@ -227,7 +230,7 @@ TEST(HeavyHaulStudyReport, ResolvedMaximumWithItsBandAndBeyondBandMarked) {
     // beyond; 3 m: band 6.6 Hz, every fixed band beyond. The 5 km/h reference is quasi-static:
     // a band but no resolved maximum.
     const fs::path out = fs::path(TRACKBED_BINARY_DIR) / "tests/unit/scenarios" /
-                         (tableOverride != nullptr ? "study_report_band_installed" : "study_report_band");
+                         (studyTableOverridden() ? "study_report_band_installed" : "study_report_band");
     fs::remove_all(out);
     fs::create_directories(out);
     study->report(params,
