@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace trackbed::track::testing {
 
@@ -27,16 +28,24 @@ inline std::string withoutOptionalMeshKeys(const std::string& text) {
     return out;
 }
 
-/// Replaces the value of `key` in table `[table]` (the key must exist there); value "" with
-/// `remove` deletes the line.
-inline std::string withValue(std::string text, const std::string& table, const std::string& key,
-                             const std::string& value) {
+/// Where `[table]` starts in `text`, and the offset of the "\nkey " line inside it (npos if
+/// the table has no such key). Throws if there is no such table.
+inline std::pair<size_t, size_t> findTableKey(const std::string& text, const std::string& table,
+                                              const std::string& key) {
     const size_t t = text.find("[" + table + "]");
     if (t == std::string::npos) throw std::runtime_error("no table " + table);
     size_t next = text.find("\n[", t + 1);
     if (next == std::string::npos) next = text.size();
-    size_t k = text.find("\n" + key + " ", t);
-    if (k == std::string::npos || k > next) throw std::runtime_error("no key " + key + " in " + table);
+    const size_t k = text.find("\n" + key + " ", t);
+    return {t, k != std::string::npos && k < next ? k : std::string::npos};
+}
+
+/// Replaces the value of `key` in table `[table]` (the key must exist there); value "" with
+/// `remove` deletes the line.
+inline std::string withValue(std::string text, const std::string& table, const std::string& key,
+                             const std::string& value) {
+    size_t k = findTableKey(text, table, key).second;
+    if (k == std::string::npos) throw std::runtime_error("no key " + key + " in " + table);
     ++k;
     const size_t eol = text.find('\n', k);
     text.replace(k, eol - k, key + " = " + value);
@@ -47,12 +56,8 @@ inline std::string withValue(std::string text, const std::string& table, const s
 /// after the table's header (for optional keys the file leaves out).
 inline std::string withKey(std::string text, const std::string& table, const std::string& key,
                            const std::string& value) {
-    const size_t t = text.find("[" + table + "]");
-    if (t == std::string::npos) throw std::runtime_error("no table " + table);
-    size_t next = text.find("\n[", t + 1);
-    if (next == std::string::npos) next = text.size();
-    const size_t k = text.find("\n" + key + " ", t);
-    if (k != std::string::npos && k < next) return withValue(text, table, key, value);
+    const auto [t, k] = findTableKey(text, table, key);
+    if (k != std::string::npos) return withValue(text, table, key, value);
     const size_t eol = text.find('\n', t);
     return text.insert(eol + 1, key + " = " + value + "\n");
 }
