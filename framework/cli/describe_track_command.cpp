@@ -14,6 +14,7 @@
 #include "track/embankment_mesher.h"
 #include "track/track_description.h"
 
+#include <cmath>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -54,7 +55,8 @@ nlohmann::json reducedSizes(const DescribeTrackOptions& o) {
                        {"origin", s.origin}};
     for (const auto& kv : s.numbers) out[kv.first] = kv.second;
     // The names `trackbed describe track` has always printed.
-    if (out.contains("reduced_size")) out["reduced_dof"] = out["reduced_size"];
+    // A count: the coupling summary holds its numbers as doubles.
+    if (out.contains("reduced_size")) out["reduced_dof"] = std::lround(out["reduced_size"].get<double>());
     return out;
 }
 

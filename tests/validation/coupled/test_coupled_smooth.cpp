@@ -161,7 +161,7 @@ TEST(CoupledSmooth, DescribeTrackReportsTheReducedModelOfARun) {
             depths += (depths.empty() ? "" : ",") + std::to_string(p.at("depth_m").get<double>());
     const std::string out = workDir("describe", true);
     const std::string cmd = "'" + std::string(TRACKBED_BIN) + "' describe track '" + kSmallTrack +
-                            "' --reduce --json --cache '" + workDir("cache", false) + "' --probes " +
+                            "' --reduce --coupling track_subgrade --json --cache '" + workDir("cache", false) + "' --probes " +
                             depths + " > '" + out + "/describe.json'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     ASSERT_EQ(std::system((cmd + "2").c_str()), 0);
