@@ -39,3 +39,13 @@ endif()
 find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+# HDF5's C library (libhdf5-dev), optional: a case's histories in one compressed file
+# (output_format=hdf5 or both, framework/api/output_format.h). Without it trackbed writes CSV
+# only and refuses the other formats with a message. FindHDF5 test-compiles a C program.
+include(CheckLanguage)
+check_language(C)
+if(CMAKE_C_COMPILER)
+  enable_language(C)
+  find_package(HDF5 COMPONENTS C)
+endif()

@@ -11,6 +11,11 @@ target_link_libraries(trackbed_framework
   PUBLIC trackbed_common Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE trackbed_vehicles trackbed_track trackbed_contact SimTKsimbody SimTKmath SimTKcommon
           ${CMAKE_DL_LIBS})
+if(HDF5_FOUND)
+  target_compile_definitions(trackbed_framework PRIVATE TRACKBED_HAVE_HDF5 ${HDF5_C_DEFINITIONS})
+  target_include_directories(trackbed_framework SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_link_libraries(trackbed_framework PRIVATE ${HDF5_C_LIBRARIES})
+endif()
 # The plugin API names Simbody's types (framework/api/track_coupling.h includes
 # <SimTKsimbody.h>), so Simbody's headers are part of the interface; its libraries are linked
 # by the plugins that call Simbody, not by every plugin.

@@ -66,6 +66,8 @@ struct CaseSpec {
     IrregularitySettings irregularity;
     std::vector<ProbeSpec> probes;
     double outputRateHz = 1000.0;
+    /// Files of the time histories: "csv", "hdf5" or "both" (framework/api/output_format.h).
+    std::string outputFormat = "csv";
     double timeStep = 0.0;        ///< 0: the integrator's default
     /// "auto" (velocity Verlet where it is stable at the step for the track model, else RK3),
     /// "verlet" (one evaluation per step) or "rk3" (Kutta's RK3, three); docs/coupling.md,

@@ -1,5 +1,8 @@
 #include "framework/run/case_output.h"
 
+#include "framework/api/output_format.h"
+#include "framework/run/hdf5_case_file.h"
+
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -9,15 +12,37 @@ namespace fs = std::filesystem;
 
 namespace trackbed {
 
-CaseOutput::CaseOutput(const std::string& sweepDir, const std::string& caseId)
+namespace {
+
+/// Every row to two sinks (output format "both").
+class BothSinks : public TableSink {
+public:
+    BothSinks(std::unique_ptr<TableSink> a, std::unique_ptr<TableSink> b) : a_(std::move(a)), b_(std::move(b)) {}
+    void row(const std::vector<double>& values) override {
+        a_->row(values);
+        b_->row(values);
+    }
+    void close() override {
+        a_->close();
+        b_->close();
+    }
+
+private:
+    std::unique_ptr<TableSink> a_, b_;
+};
+
+} // namespace
+
+CaseOutput::CaseOutput(const std::string& sweepDir, const std::string& caseId, const std::string& outputFormat)
     : partialDir_((fs::path(sweepDir) / (caseId + ".partial")).string()),
-      finalDir_((fs::path(sweepDir) / caseId).string()) {
+      finalDir_((fs::path(sweepDir) / caseId).string()), caseId_(caseId), format_(outputFormat) {
     std::error_code ec;
     fs::remove_all(partialDir_, ec);
     fs::create_directories(partialDir_);
 }
 
 CaseOutput::~CaseOutput() {
+    hdf5_.reset();
     if (!committed_) {
         std::error_code ec;
         fs::remove_all(partialDir_, ec);
@@ -38,7 +63,22 @@ void CaseOutput::writeText(const std::string& fileName, const std::string& text)
     if (!out) throw std::runtime_error("cannot write " + path(fileName));
 }
 
+std::unique_ptr<TableSink> CaseOutput::openTable(const TableLayout& layout) {
+    std::unique_ptr<TableSink> csv;
+    if (writesCsv(format_)) csv = std::make_unique<CsvWriter>(path(layout.name + ".csv"), layout.header);
+    if (!writesHdf5(format_)) return csv;
+    if (!hdf5_)
+        hdf5_ = std::make_unique<Hdf5CaseFile>(
+            path("results.h5"),
+            std::vector<std::pair<std::string, std::string>>{
+                {"format", "trackbed case results"}, {"version", TRACKBED_VERSION}, {"id", caseId_}});
+    std::unique_ptr<TableSink> h5 = hdf5_->openTable(layout);
+    if (!csv) return h5;
+    return std::make_unique<BothSinks>(std::move(csv), std::move(h5));
+}
+
 void CaseOutput::commit() {
+    if (hdf5_) hdf5_->close();
     std::error_code ec;
     fs::remove_all(finalDir_, ec); // a folder without summary.json is not a finished case
     fs::rename(partialDir_, finalDir_);

@@ -11,7 +11,7 @@
 #include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "common/zero_phase_low_pass.h"
-#include "framework/api/result_columns.h"
+#include "framework/api/output_format.h"
 #include "framework/api/track_coupling.h"
 #include "framework/api/registry.h"
 #include "vehicles/consist.h"
@@ -191,24 +191,7 @@ void sinkTrain(const vehicles::TrainModel& train, SimTK::State& state, double si
 
 // ---- output -------------------------------------------------------------------------------
 
-std::vector<std::string> historyHeader(const std::vector<ProbeSpec>& probes) {
-    std::vector<std::string> h{"time_s"};
-    for (const auto& p : probes) {
-        h.push_back(historyColumn(p, ProbeQuantity::SigmaZZ));
-        h.push_back(historyColumn(p, ProbeQuantity::Az));
-        h.push_back(historyColumn(p, ProbeQuantity::Uz));
-    }
-    return h;
-}
-
-std::vector<std::string> wheelLoadHeader(size_t wheelsets) {
-    std::vector<std::string> h{"time_s"};
-    for (size_t i = 0; i < wheelsets; ++i)
-        for (int side = 0; side < 2; ++side) h.push_back(wheelLoadColumn(static_cast<int>(i), side));
-    return h;
-}
-
-void writeHistoryRow(CsvWriter& csv, double t, const std::vector<double>& sigma,
+void writeHistoryRow(TableSink& csv, double t, const std::vector<double>& sigma,
                      const std::vector<double>& az, const std::vector<double>& uz) {
     std::vector<double> row{t};
     for (size_t p = 0; p < sigma.size(); ++p) {
@@ -236,7 +219,7 @@ struct RunRecord {
 /// The train's static wheel loads moved along the track in steps of geometry.quasiStaticStep.
 RunRecord runQuasiStatic(const CaseSpec& spec, const TrackCoupling& coupling,
                          const vehicles::Consist& consist, const TrainPlacement& place,
-                         CsvWriter& histories, std::vector<ProbeResult>& maxima,
+                         TableSink& histories, std::vector<ProbeResult>& maxima,
                          const ProgressCallback& progress) {
     const QuasiStaticResponse* response = coupling.quasiStatic();
     if (response == nullptr) {
@@ -312,7 +295,7 @@ std::unique_ptr<FixedStepIntegrator> chooseIntegrator(const CaseSpec& spec, SimT
 
 /// The coupled train–track dynamics, integrated by Simbody with a fixed step.
 RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicles::Consist& consist,
-                     const TrainPlacement& place, CaseOutput& output, CsvWriter& histories,
+                     const TrainPlacement& place, CaseOutput& output, TableSink& histories,
                      std::vector<ProbeResult>& maxima, const ProgressCallback& progress) {
     const double speed = spec.speedKmh * kmhToMs;
     if (!(speed > 0)) {
@@ -342,7 +325,7 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         chooseIntegrator(spec, system, coupling, state, rec.takenStep, train.frictionDampingRate, rec.method);
     integ->initialize(state);
 
-    CsvWriter wheelCsv(output.path("wheel_loads.csv"), wheelLoadHeader(train.wheelsets.size()));
+    std::unique_ptr<TableSink> wheelLoads = output.openTable(wheelLoadLayout(train.wheelsets.size()));
     SafetyRideRecorder safetyRide(train, spec, place.zoneStart, place.zoneEnd);
     const long samples = static_cast<long>(std::ceil(duration / outDt));
     CouplingSample sample;
@@ -364,7 +347,7 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         writeHistoryRow(histories, t, sample.probeSigmaZZ, sample.probeAz, sample.probeUz);
         std::vector<double> wrow{t};
         for (double f : sample.wheelLoads) wrow.push_back(f / 1e3);
-        wheelCsv.row(wrow);
+        wheelLoads->row(wrow);
         rec.outputSeconds += secondsSince(tOutput);
         if (progress && k % 50 == 0) progress(double(k) / samples, t);
     }
@@ -374,7 +357,7 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
     lowPassMaxima(azHistory, spec.outputRateHz, maxima);
     rec.safety = safetyRide.safety();
     rec.ride = safetyRide.ride();
-    wheelCsv.close();
+    wheelLoads->close();
     return rec;
 }
 
@@ -440,6 +423,7 @@ void checkCaseSpec(const CaseSpec& spec) {
                          formatValue(std::min({g.leadDistance, g.leadDistanceIrregular, g.trailDistance})),
                          "non-negative distances (m)");
     checkSafetyRideSettings(spec.safetyRide, spec.id);
+    checkOutputFormat(spec.outputFormat, spec.id);
 }
 
 } // namespace
@@ -479,6 +463,7 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     for (const auto& p : spec.probes) probes.push_back({p.depth, p.lateral, p.x, p.label});
     j["probes"] = probes;
     j["output_rate_hz"] = spec.outputRateHz;
+    j["output_format"] = spec.outputFormat; // the folder's files differ with it
     j["time_step_s"] = spec.timeStep;
     j["integrator"] = spec.integrator;
     j["modal_track_damping"] = spec.modalTrackDamping;
@@ -508,7 +493,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
     const auto wallStart = Clock::now();
     try {
         checkCaseSpec(spec);
-        CaseOutput output(settings.outDir, spec.id);
+        CaseOutput output(settings.outDir, spec.id, spec.outputFormat);
         result.folder = output.finalDir();
 
         // 1. The train.
@@ -538,12 +523,12 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
 
         // 4. The run: quasi-static walk or coupled dynamics.
         std::vector<ProbeResult> maxima = emptyResults(track);
-        CsvWriter histories(output.path("histories.csv"), historyHeader(track.probes));
+        std::unique_ptr<TableSink> histories = output.openTable(historyLayout(track.probes));
         const RunRecord rec =
             spec.quasiStatic
-                ? runQuasiStatic(spec, *coupling, consist, place, histories, maxima, progress)
-                : runDynamic(spec, *coupling, consist, place, output, histories, maxima, progress);
-        histories.close();
+                ? runQuasiStatic(spec, *coupling, consist, place, *histories, maxima, progress)
+                : runDynamic(spec, *coupling, consist, place, output, *histories, maxima, progress);
+        histories->close();
 
         // 5. The summary.
         result.summary =

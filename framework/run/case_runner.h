@@ -1,7 +1,7 @@
 // runCase: builds one case (train from its URDF or consist file, the track coupling the case
 // names), integrates it in time with Simbody (or moves the static loads for a quasi-static
 // case), samples the probes at the output rate and writes the case folder atomically
-// (histories.csv, wheel_loads.csv, summary.json; docs/results-format.md).
+// (histories.csv and wheel_loads.csv or results.h5, summary.json; docs/results-format.md).
 //
 // Steps of a case, each a function in case_runner.cpp:
 //   loadCaseConsist → prepare the coupling → placeTrain → runQuasiStatic | runDynamic

@@ -18,6 +18,7 @@
 // 3. report() writes tables, plots and the comparison with the study (study_report.cpp), and
 //    with two seeds or more the spread over them (seed_spread.cpp).
 #include "framework/api/data_files.h"
+#include "framework/api/output_format.h"
 #include "framework/api/scenario.h"
 #include "framework/api/plugin_api.h"
 #include "framework/api/registry.h"
@@ -219,6 +220,7 @@ CaseSpec makeCase(const ParameterSet& p, const CaseFiles& files, const std::vect
     c.integrator = p.string("integrator");
     c.modalTrackDamping = p.string("track_damping") == "modal";
     c.outputRateHz = p.number("output_rate_hz");
+    c.outputFormat = p.string(kOutputFormatKey);
     c.irregularity.enabled = !reference && p.boolean("irregularity");
     c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
     c.irregularity.satoA = satoA;
@@ -302,6 +304,7 @@ public:
              "verlet: velocity Verlet, one evaluation per step; rk3: Kutta's RK3, three; auto: "
              "Verlet where it is stable at the step for the track model, else RK3", ""},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)", "Hz"},
+            outputFormatParameter(),
             // Where the run loop places the train (framework/api/case_spec.h RunGeometry); the
             // defaults are the run loop's own.
             {"lead_distance", T::Number, exactNumberText(RunGeometry{}.leadDistance), 0, 1000, {},

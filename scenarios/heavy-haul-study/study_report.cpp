@@ -3,6 +3,7 @@
 
 #include "framework/api/output_files.h"
 #include "framework/api/result_columns.h"
+#include "framework/api/result_tables.h"
 #include "framework/api/sample_statistics.h"
 #include "scenarios/heavy-haul-study/gnuplot_plot.h"
 #include "scenarios/heavy-haul-study/report_numbers.h"
@@ -661,38 +662,41 @@ void plotCoefficientVersusDepth(const ReportInputs& in) {
 }
 
 // Time histories at 0, 0.7, 3.0, 9.0 m for the heaviest load at the fastest speed, read from
-// that case's histories.csv by the column names historyColumn() gives.
+// that case's tables (CSV or HDF5, framework/api/result_tables.h) by the column names
+// historyColumn() gives, and written beside the plots as plots/history_<quantity>.dat.
 void plotHistories(const ReportInputs& in) {
     const double heaviest = *in.c.loads.rbegin();
     auto it = in.c.folderOf.find({heaviest, in.fastest});
-    if (it == in.c.folderOf.end()) return;
-    const std::string csv = it->second + "/histories.csv";
-    std::ifstream file(csv);
-    std::string header;
-    std::getline(file, header);
-    std::vector<std::string> names;
-    std::istringstream hs(header);
-    std::string h;
-    while (std::getline(hs, h, ',')) names.push_back(h);
+    if (it == in.c.folderOf.end() || !hasResultTable(it->second, "histories")) return;
+    const ResultTable table = readResultTable(it->second, "histories");
+    const std::vector<double>& time = table.columns.front();
     for (const ProbeQuantity q : {ProbeQuantity::SigmaZZ, ProbeQuantity::Az}) {
         const bool stress = q == ProbeQuantity::SigmaZZ;
+        const std::string name = stress ? "history_sigma_zz_kPa" : "history_az_m_s2";
+        const std::string data = (in.plots / (name + ".dat")).string();
         std::ostringstream s;
         s << "set xlabel 'time (s)'\nset ylabel '"
           << (stress ? "vertical stress, compression positive (kPa)" : "vertical acceleration (m/s^2)")
           << "'\nset title '" << exactNumberText(heaviest) << " t, " << num(in.fastest) << " km/h, centreline"
           << (stress ? "" : "; unfiltered, beyond the resolved band") << "'\n";
-        bool any = false;
+        std::vector<const std::vector<double>*> columns;
         for (double d : {0.0, 0.7, 3.0, 9.0}) {
-            const std::string want = historyColumn(ProbeSpec{d, 0.0, -1.0, ""}, q);
-            for (size_t i = 0; i < names.size(); ++i)
-                if (names[i] == want) {
-                    s << (any ? ", " : "plot ") << "'" << csv << "' using 1:" << i + 1
-                      << " with lines title '" << d << " m'";
-                    any = true;
-                }
+            const std::vector<double>* column = table.column(historyColumn(ProbeSpec{d, 0.0, -1.0, ""}, q));
+            if (column == nullptr) continue;
+            s << (columns.empty() ? "plot " : ", ") << "'" << data << "' using 1:" << columns.size() + 2
+              << " with lines title '" << d << " m'";
+            columns.push_back(column);
         }
-        if (any)
-            plotWithGnuplot(in.plots.string(), stress ? "history_sigma_zz_kPa" : "history_az_m_s2", s.str() + "\n");
+        if (columns.empty()) continue;
+        std::ostringstream rows;
+        rows.precision(9);
+        for (size_t r = 0; r < time.size(); ++r) {
+            rows << time[r];
+            for (const auto* column : columns) rows << ',' << (*column)[r];
+            rows << '\n';
+        }
+        writeFileAtomically(data, rows.str());
+        plotWithGnuplot(in.plots.string(), name, s.str() + "\n");
     }
 }
 } // namespace
