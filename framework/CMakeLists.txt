@@ -1,8 +1,10 @@
-# trackbed_framework: plugin host, scenario API, run loop, probes, output writers.
+# trackbed_framework: plugin host, scenario API, run loop, probes, output writers, the facts
+# `describe` reports (describe/).
 # trackbed: the command line.
 file(GLOB FRAMEWORK_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/describe/*.cpp)
 trackbed_add_library(trackbed_framework ${FRAMEWORK_SOURCES})
 # PUBLIC: what a plugin's build needs from the plugin API (InputError, the build tag's Eigen
 # version, JSON). The domain libraries and Simbody are the framework's own business: a
