@@ -72,6 +72,8 @@ add_subdirectory(vehicles)
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(scenarios)
+# The Python module `trackbed` (docs/python.md), when pybind11 and Python's headers are found.
+add_subdirectory(python)
 
 if(TRACKBED_BUILD_TESTS)
   enable_testing()

@@ -33,3 +33,5 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/CMakeLists.txt)
   add_subdirectory(robustness)
 endif()
+# The Python module's tests (pytest, label unit).
+add_subdirectory(python)
