@@ -12,6 +12,8 @@ endforeach()
 
 trackbed_add_gtest(test_robustness_run_faults LABEL validation SOURCES test_run_faults.cpp
   LIBRARIES nlohmann_json::nlohmann_json TIMEOUT 900)
+# Under a minute: also label ci (scripts/test.sh runs it beside the unit label).
+set_tests_properties(test_robustness_run_faults PROPERTIES LABELS "validation;ci")
 trackbed_add_gtest(test_robustness_interrupted_sweep LABEL validation
   SOURCES test_interrupted_sweep.cpp LIBRARIES nlohmann_json::nlohmann_json TIMEOUT 1800)
 trackbed_add_gtest(test_robustness_cache_run LABEL validation SOURCES test_cache_safety_run.cpp

@@ -13,7 +13,8 @@ function(trackbed_add_coupled_validation NAME SOURCE LABELS TIMEOUT)
   set_tests_properties(${NAME} PROPERTIES LABELS "${LABELS}" TIMEOUT ${TIMEOUT})
 endfunction()
 
-trackbed_add_coupled_validation(validation_coupled_smooth test_coupled_smooth.cpp validation 3600)
+# Label ci as well: under a minute, run by scripts/test.sh beside the unit label.
+trackbed_add_coupled_validation(validation_coupled_smooth test_coupled_smooth.cpp "validation;ci" 3600)
 trackbed_add_coupled_validation(validation_study_30t test_study_30t.cpp "validation;study" 14400)
 # The closed-form elastic estimate the study test compares with (fast: label unit).
 trackbed_add_gtest(test_half_space_train LABEL unit SOURCES test_half_space_train.cpp half_space_train.cpp
@@ -28,7 +29,7 @@ target_sources(validation_off_section_track PRIVATE wheel_load_bands.cpp)
 trackbed_add_coupled_validation(validation_contact_inputs_run test_contact_inputs_run.cpp validation 1800)
 # The creep damping in the integrator's stability check (small track, one car at 25 and 50
 # km/h and a refused run: about 15 s once the small track's model is cached).
-trackbed_add_coupled_validation(validation_creep_step_run test_creep_step_run.cpp validation 900)
+trackbed_add_coupled_validation(validation_creep_step_run test_creep_step_run.cpp "validation;ci" 900)
 # Two default-track models differing only in round-off give the same coupled-run maxima
 # (builds both models: 2 × 16 min at load 5, 3.5 GiB at a time).
 trackbed_add_coupled_validation(validation_reproducible_reduction test_reproducible_reduction.cpp
