@@ -1,8 +1,10 @@
-# trackbed_framework: plugin host, scenario API, run loop, probes, output writers.
+# trackbed_framework: plugin host, scenario API, run loop, probes, output writers, the facts
+# `describe` reports (describe/).
 # trackbed: the command line.
 file(GLOB FRAMEWORK_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/describe/*.cpp)
 trackbed_add_library(trackbed_framework ${FRAMEWORK_SOURCES})
 # PUBLIC: what a plugin's build needs from the plugin API (InputError, the build tag's Eigen
 # version, JSON). The domain libraries and Simbody are the framework's own business: a
@@ -11,6 +13,11 @@ target_link_libraries(trackbed_framework
   PUBLIC trackbed_common Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE trackbed_vehicles trackbed_track trackbed_contact SimTKsimbody SimTKmath SimTKcommon
           ${CMAKE_DL_LIBS})
+if(HDF5_FOUND)
+  target_compile_definitions(trackbed_framework PRIVATE TRACKBED_HAVE_HDF5 ${HDF5_C_DEFINITIONS})
+  target_include_directories(trackbed_framework SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_link_libraries(trackbed_framework PRIVATE ${HDF5_C_LIBRARIES})
+endif()
 # The plugin API names Simbody's types (framework/api/track_coupling.h includes
 # <SimTKsimbody.h>), so Simbody's headers are part of the interface; its libraries are linked
 # by the plugins that call Simbody, not by every plugin.
