@@ -22,11 +22,11 @@ std::string scratchPath() {
     return std::string(dir ? dir : "/tmp") + "/trackbed-fuzz-cache-" + std::to_string(::getpid()) + ".bin";
 }
 
-// The header of track/reduced_model_cache.h: magic, version 1, hash, size, FNV-1a 64.
+// The header of track/reduced_model_cache.h: magic, version 2, hash, size, FNV-1a 64.
 std::string wrap(const std::string& payload) {
     const std::uint64_t h = trackbed::fnv1a64(payload);
     std::string out = "TBREDMDL";
-    const std::uint32_t version = 1;
+    const std::uint32_t version = 2;
     out.append(reinterpret_cast<const char*>(&version), sizeof version);
     out += kHash;
     const std::uint64_t size = payload.size();
@@ -48,6 +48,9 @@ void check(const trackbed::track::ReducedModel& m) {
         std::abort();
     if (m.quasiStaticProbeStressZZ.rows() != P || m.quasiStaticProbeStressZZ.cols() != d ||
         m.quasiStaticProbeDisplacementZ.rows() != P || m.quasiStaticProbeDisplacementZ.cols() != d)
+        std::abort();
+    if (m.probeStressRows.rows() != 6 * P || m.probeStrainRows.cols() != n ||
+        m.quasiStaticProbeStress.rows() != 6 * P || m.quasiStaticProbeStrain.cols() != d)
         std::abort();
 }
 } // namespace

@@ -62,6 +62,9 @@ struct FullModel {
     SparseMatrix probeStressZZ;
     /// Full stress tensor at each probe: rows 6p..6p+5 = σxx, σyy, σzz, σyz, σxz, σxy (Pa).
     SparseMatrix probeStress;
+    /// Strain tensor at each probe (the same point values as probeStress): rows 6p..6p+5 =
+    /// εxx, εyy, εzz, γyz, γxz, γxy (engineering shear strains γ = 2ε).
+    SparseMatrix probeStrain;
     /// Displacements at each probe: rows 3p..3p+2 = ux, uy, uz (m).
     SparseMatrix probeDisplacement;
 

@@ -191,6 +191,7 @@ struct StaticBlock {
     Eigen::MatrixXd railFlexibility;  ///< Fᵀ K⁻¹ F, exact
     SparseMatrix uzRecovery;          ///< the uz rows of the probe displacement recovery
     Eigen::MatrixXd probeStaticStress, probeStaticUz; ///< probes × m0: response to F
+    Eigen::MatrixXd probeStaticTensor, probeStaticStrain; ///< 6·probes × m0: response to F
 };
 
 // X = K⁻¹ B, B = F (unit loads on the `loaded` DOFs, one column each) or B = F W with
@@ -226,6 +227,8 @@ void fullOrderStatics(const FullModel& full, const Eigen::MatrixXd& X0, StaticBl
     s.uzRecovery = pick * full.probeDisplacement;
     s.probeStaticStress = full.probeStressZZ * X0;
     s.probeStaticUz = s.uzRecovery * X0;
+    s.probeStaticTensor = full.probeStress * X0;
+    s.probeStaticStrain = full.probeStrain * X0;
 }
 
 // The basis holds, in place of X0, an M-orthonormal basis of the same span solved for
@@ -516,10 +519,18 @@ void fillQuasiStatic(const StaticBlock& s, const Eigen::MatrixXd& U, const Eigen
         red.quasiStaticProbeDisplacementZ =
             s.probeStaticUz -
             red.probeDisplacementZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+        red.quasiStaticProbeStress =
+            s.probeStaticTensor -
+            red.probeStressRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+        red.quasiStaticProbeStrain =
+            s.probeStaticStrain -
+            red.probeStrainRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
     } else {
         const Eigen::Index m0 = s.Q0.cols();
         red.quasiStaticProbeStressZZ.resize(0, m0);
         red.quasiStaticProbeDisplacementZ.resize(0, m0);
+        red.quasiStaticProbeStress.resize(0, m0);
+        red.quasiStaticProbeStrain.resize(0, m0);
     }
 }
 
@@ -537,9 +548,13 @@ ReducedModel assembleReducedModel(const FullModel& full, const StaticBlock& s,
     if (!full.probes.empty()) {
         red.probeStressZZRows = basis.recovered(full.probeStressZZ) * Y;
         red.probeDisplacementZRows = basis.recovered(s.uzRecovery) * Y;
+        red.probeStressRows = basis.recovered(full.probeStress) * Y;
+        red.probeStrainRows = basis.recovered(full.probeStrain) * Y;
     } else {
         red.probeStressZZRows.resize(0, basis.m);
         red.probeDisplacementZRows.resize(0, basis.m);
+        red.probeStressRows.resize(0, basis.m);
+        red.probeStrainRows.resize(0, basis.m);
     }
     fillDamping(full, basis, Y, lambda, red);
     fillQuasiStatic(s, U, lambda, red);

@@ -51,16 +51,17 @@ VerticalExtent verticalExtent(const TrackMesh& mesh, int element) {
     return v;
 }
 
-// σ = D B u_e at `natural` in `element`, scattered with `weight` into rows `row0 …` (one row
-// for σzz only, six for the tensor).
+// σ = D B u_e (or ε = B u_e when `strain`) at `natural` in `element`, scattered with `weight`
+// into rows `row0 …` (one row for σzz only, six for the tensor).
 void addStressRows(const TrackMesh& mesh, const TrackDescription& d, const DofMap& dofs,
                    int element, const Eigen::Vector3d& natural, double weight, int row,
-                   bool zzOnly, std::vector<Eigen::Triplet<double>>& out) {
+                   bool zzOnly, std::vector<Eigen::Triplet<double>>& out, bool strain = false) {
     const Hexahedron& h = mesh.hexahedra[element];
     HexNodes x;
     for (int a = 0; a < 8; ++a) x.row(a) = mesh.nodes[h.nodes[a]].transpose();
+    const Eigen::Matrix<double, 6, 24> b = hexStrainDisplacement(x, natural);
     const Eigen::Matrix<double, 6, 24> db =
-        isotropicElasticity(layerMaterial(d, h.layer)) * hexStrainDisplacement(x, natural);
+        strain ? b : Eigen::Matrix<double, 6, 24>(isotropicElasticity(layerMaterial(d, h.layer)) * b);
     for (int a = 0; a < 8; ++a)
         for (int c = 0; c < 3; ++c) {
             const int dof = dofs.nodeDofs[h.nodes[a]][c];
@@ -96,7 +97,7 @@ int elementAt(const TrackMesh& mesh, const Eigen::Vector3d& point) {
 void buildProbeRows(const TrackMesh& mesh, const TrackDescription& d, const DofMap& dofs,
                     FullModel& model) {
     using Triplet = Eigen::Triplet<double>;
-    std::vector<Triplet> szz, stress, disp;
+    std::vector<Triplet> szz, stress, strain, disp;
     for (size_t p = 0; p < model.probes.size(); ++p) {
         const ProbePoint& probe = model.probes[p];
         const Eigen::Vector3d point(probe.x, probe.lateral, -probe.depth);
@@ -114,6 +115,9 @@ void buildProbeRows(const TrackMesh& mesh, const TrackDescription& d, const DofM
         const double w = 1.0 / static_cast<double>(loc.elements.size());
         for (size_t k = 0; k < loc.elements.size(); ++k)
             addStressRows(mesh, d, dofs, loc.elements[k], loc.natural[k], w, int(p), false, stress);
+        for (size_t k = 0; k < loc.elements.size(); ++k)
+            addStressRows(mesh, d, dofs, loc.elements[k], loc.natural[k], w, int(p), false, strain,
+                          true);
 
         // σzz: a trilinear hexahedron's εzz is constant through its height, so the point value
         // is a staircase in depth. σzz is instead sampled at the mid-heights of the element
@@ -162,6 +166,8 @@ void buildProbeRows(const TrackMesh& mesh, const TrackDescription& d, const DofM
     model.probeStressZZ.setFromTriplets(szz.begin(), szz.end());
     model.probeStress.resize(6 * np, dofs.count);
     model.probeStress.setFromTriplets(stress.begin(), stress.end());
+    model.probeStrain.resize(6 * np, dofs.count);
+    model.probeStrain.setFromTriplets(strain.begin(), strain.end());
     model.probeDisplacement.resize(3 * np, dofs.count);
     model.probeDisplacement.setFromTriplets(disp.begin(), disp.end());
 }

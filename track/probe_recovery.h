@@ -33,7 +33,7 @@ struct ProbeLocation {
 /// Finds every hexahedron that contains `point` (tolerance 1e-7 in natural coordinates).
 ProbeLocation locatePoint(const TrackMesh& mesh, const Eigen::Vector3d& point);
 
-/// Fills model.probeStressZZ, probeStress and probeDisplacement for model.probes.
+/// Fills model.probeStressZZ, probeStress, probeStrain and probeDisplacement for model.probes.
 void buildProbeRows(const TrackMesh& mesh, const TrackDescription& track, const DofMap& dofs,
                     FullModel& model);
 

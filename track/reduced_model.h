@@ -49,6 +49,12 @@ struct ReducedModel {
     std::vector<ProbePoint> probes;
     Eigen::MatrixXd probeStressZZRows;    ///< probes × n (Pa per unit q), tension positive
     Eigen::MatrixXd probeDisplacementZRows; ///< probes × n (m per unit q)
+    /// 6·probes × n: the stress tensor of probe p in rows 6p..6p+5 = σxx, σyy, σzz, σyz, σxz,
+    /// σxy (Pa per unit q, tension positive; track/probe_recovery.h: point values, so row
+    /// 6p+2 differs from probeStressZZRows' interpolated σzz).
+    Eigen::MatrixXd probeStressRows;
+    /// 6·probes × n: the strain tensor likewise (εxx, εyy, εzz, γyz, γxz, γxy; per unit q).
+    Eigen::MatrixXd probeStrainRows;
 
     // --- quasi-static part (coordinates [dynamicCount, size())) -------------------------
     // Rail-node generalized loads P (force on uz, moment on θy of each rail node; a point
@@ -63,6 +69,8 @@ struct ReducedModel {
     Eigen::MatrixXd quasiStaticRailFlexibility;   ///< railDofCount() × railDofCount()
     Eigen::MatrixXd quasiStaticProbeStressZZ;     ///< probes × railDofCount()
     Eigen::MatrixXd quasiStaticProbeDisplacementZ;///< probes × railDofCount()
+    Eigen::MatrixXd quasiStaticProbeStress;       ///< 6·probes × railDofCount()
+    Eigen::MatrixXd quasiStaticProbeStrain;       ///< 6·probes × railDofCount()
 
     std::string hash;              ///< cache key of the FullModel definition + reduction settings
     std::string method;            ///< e.g. "load-dependent Ritz, 1068 static + 2x200 Krylov"

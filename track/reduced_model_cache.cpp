@@ -18,7 +18,7 @@ namespace {
 
 constexpr char magic[8] = {'T', 'B', 'R', 'E', 'D', 'M', 'D', 'L'};
 // Bump when the payload layout or the meaning of a ReducedModel field changes.
-constexpr std::uint32_t formatVersion = 1;
+constexpr std::uint32_t formatVersion = 2; // 2: the probes' stress and strain tensors
 constexpr size_t hashLength = 16;
 constexpr size_t headerSize = sizeof magic + sizeof(std::uint32_t) + hashLength +
                               sizeof(std::uint64_t) + sizeof(std::uint64_t);
@@ -127,6 +127,10 @@ std::string encode(const ReducedModel& m) {
     w.matrix(m.quasiStaticRailFlexibility);
     w.matrix(m.quasiStaticProbeStressZZ);
     w.matrix(m.quasiStaticProbeDisplacementZ);
+    w.matrix(m.probeStressRows);
+    w.matrix(m.probeStrainRows);
+    w.matrix(m.quasiStaticProbeStress);
+    w.matrix(m.quasiStaticProbeStrain);
     w.text(m.hash);
     w.text(m.method);
     return w.bytes();
@@ -169,6 +173,10 @@ ReducedModel decode(const char* data, size_t size) {
     m.quasiStaticRailFlexibility = r.matrix();
     m.quasiStaticProbeStressZZ = r.matrix();
     m.quasiStaticProbeDisplacementZ = r.matrix();
+    m.probeStressRows = r.matrix();
+    m.probeStrainRows = r.matrix();
+    m.quasiStaticProbeStress = r.matrix();
+    m.quasiStaticProbeStrain = r.matrix();
     m.hash = r.text();
     m.method = r.text();
     const auto P = static_cast<Eigen::Index>(probes);
@@ -179,6 +187,10 @@ ReducedModel decode(const char* data, size_t size) {
         m.quasiStaticProbeStressZZ.rows() != P || m.quasiStaticProbeDisplacementZ.rows() != P ||
         m.quasiStaticProbeStressZZ.cols() != d || m.quasiStaticProbeDisplacementZ.cols() != d)
         throw Malformed{};
+    for (const Eigen::MatrixXd* rows : {&m.probeStressRows, &m.probeStrainRows})
+        if (rows->rows() != 6 * P || rows->cols() != n) throw Malformed{};
+    for (const Eigen::MatrixXd* qs : {&m.quasiStaticProbeStress, &m.quasiStaticProbeStrain})
+        if (qs->rows() != 6 * P || qs->cols() != d) throw Malformed{};
     return m;
 }
 

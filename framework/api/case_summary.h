@@ -30,6 +30,18 @@ struct ProbeResult {
     /// quasi-static runs, unknown band).
     double resolvedBandHz = 0.0;
     double maxAzResolved = std::numeric_limits<double>::quiet_NaN();
+    /// The stress state (framework/run/stress_state_recorder.h; NaN when the coupling gives no
+    /// tensors): largest σ1, σ1 − σ3 and octahedral shear stress (Pa, compression positive),
+    /// largest vertical compressive strain and maximum shear strain ε1 − ε3 (engineering), and
+    /// the rainflow count of the tensor's σzz: load cycles counted and the largest range (Pa).
+    double maxMajorPrincipal = std::numeric_limits<double>::quiet_NaN();
+    double maxDeviator = std::numeric_limits<double>::quiet_NaN();
+    double timeOfMaxDeviator = std::numeric_limits<double>::quiet_NaN();
+    double maxOctahedralShear = std::numeric_limits<double>::quiet_NaN();
+    double maxStrainZZ = std::numeric_limits<double>::quiet_NaN();
+    double maxShearStrain = std::numeric_limits<double>::quiet_NaN();
+    double rainflowCycles = std::numeric_limits<double>::quiet_NaN();
+    double rainflowMaxRange = std::numeric_limits<double>::quiet_NaN();
     /// Largest |az| after the low-pass at `cutoffHz`; NaN when that band was not computed.
     double maxAzBelow(double cutoffHz) const;
 };

@@ -90,6 +90,13 @@ struct CouplingSample {
     /// then the lateral force is 0 and the vertical one is wheelLoads.
     std::vector<double> wheelLateralForces;
     std::vector<double> wheelVerticalForces;
+    /// The stress and strain tensors at each probe, 6 per probe in Voigt order xx, yy, zz, yz,
+    /// xz, xy (Pa; strain 1 with engineering shear γ = 2ε), compression positive (the negated
+    /// tensile-positive tensor). Point values of the element holding the probe, so the zz
+    /// entry may differ from probeSigmaZZ (track/probe_recovery.h). Empty when the coupling
+    /// has no tensors.
+    std::vector<double> probeStress;
+    std::vector<double> probeStrain;
 };
 
 /// Facts about the model a case ran on (summary.json "track_model") and the time the

@@ -7,6 +7,7 @@
 #include "framework/run/process_model_store.h"
 #include "framework/run/safety_ride_recorder.h"
 #include "framework/run/safety_standards.h"
+#include "framework/run/stress_state_recorder.h"
 
 #include "common/fnv1a.h"
 #include "common/input_error.h"
@@ -344,6 +345,7 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
 
     CsvWriter wheelCsv(output.path("wheel_loads.csv"), wheelLoadHeader(train.wheelsets.size()));
     SafetyRideRecorder safetyRide(train, spec, place.zoneStart, place.zoneEnd);
+    StressStateRecorder stressState;
     const long samples = static_cast<long>(std::ceil(duration / outDt));
     CouplingSample sample;
     Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(maxima.size()));
@@ -359,6 +361,7 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
         for (size_t p = 0; p < maxima.size(); ++p) azHistory(k - 1, static_cast<Eigen::Index>(p)) = sample.probeAz[p];
         safetyRide.record(t, s, sample);
+        stressState.record(t, sample);
         rec.probeSeconds += secondsSince(tProbes);
         const auto tOutput = Clock::now();
         writeHistoryRow(histories, t, sample.probeSigmaZZ, sample.probeAz, sample.probeUz);
@@ -373,6 +376,8 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
     rec.model = coupling.summary(); // before `system`, which owns the force element, goes
     lowPassMaxima(azHistory, spec.outputRateHz, maxima);
     rec.safety = safetyRide.safety();
+    stressState.finish(maxima);
+    if (!stressState.empty()) writeRainflowCsv(output.path("rainflow.csv"), stressState, maxima);
     rec.ride = safetyRide.ride();
     wheelCsv.close();
     return rec;

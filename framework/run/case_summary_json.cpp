@@ -40,6 +40,18 @@ nlohmann::json probeJson(const ProbeResult& r) {
     e["max_settlement_mm"] = r.maxSettlement * 1e3;
     if (r.resolvedBandHz > 0) e["resolved_band_Hz"] = r.resolvedBandHz;
     if (!std::isnan(r.maxAzResolved)) e["max_az_resolved_m_s2"] = r.maxAzResolved;
+    if (!std::isnan(r.maxDeviator)) {
+        nlohmann::json s;
+        s["max_sigma_1_kPa"] = r.maxMajorPrincipal / 1e3;
+        s["max_deviator_kPa"] = r.maxDeviator / 1e3;
+        s["time_of_max_deviator_s"] = r.timeOfMaxDeviator;
+        s["max_octahedral_shear_kPa"] = r.maxOctahedralShear / 1e3;
+        s["max_strain_zz"] = r.maxStrainZZ;
+        s["max_shear_strain"] = r.maxShearStrain;
+        s["rainflow_cycles"] = r.rainflowCycles;
+        s["rainflow_max_range_kPa"] = r.rainflowMaxRange / 1e3;
+        e["stress_state"] = s;
+    }
     return e;
 }
 
@@ -214,6 +226,17 @@ ProbeResult readProbe(const Reader& r, const nlohmann::json& p) {
     pr.resolvedBandHz = p.value("resolved_band_Hz", 0.0);
     if (p.contains("max_az_resolved_m_s2")) pr.maxAzResolved = r.maximum(p, "max_az_resolved_m_s2");
     pr.maxAzLowPass = readLowPassMaxima(p);
+    if (p.contains("stress_state")) {
+        const nlohmann::json& s = p.at("stress_state");
+        pr.maxMajorPrincipal = r.number(s, "max_sigma_1_kPa") * 1e3;
+        pr.maxDeviator = r.maximum(s, "max_deviator_kPa") * 1e3;
+        pr.timeOfMaxDeviator = r.number(s, "time_of_max_deviator_s");
+        pr.maxOctahedralShear = r.maximum(s, "max_octahedral_shear_kPa") * 1e3;
+        pr.maxStrainZZ = r.number(s, "max_strain_zz");
+        pr.maxShearStrain = r.maximum(s, "max_shear_strain");
+        pr.rainflowCycles = r.maximum(s, "rainflow_cycles");
+        pr.rainflowMaxRange = r.maximum(s, "rainflow_max_range_kPa") * 1e3;
+    }
     return pr;
 }
 

@@ -98,17 +98,27 @@ ResultsFolder readResultsFolder(const std::string& dirText) {
     return out;
 }
 
-std::vector<ProbeLine> probeLines(const CaseSummary& s, const std::string& file) {
+bool hasDeviatorStress(const CaseSummary& s) {
+    if (s.probes.empty()) return false;
+    for (const ProbeResult& p : s.probes)
+        if (std::isnan(p.maxDeviator)) return false;
+    return true;
+}
+
+std::vector<ProbeLine> probeLines(const CaseSummary& s, const std::string& file, bool deviator) {
     std::map<double, ProbeLine> byLateral;
     for (const ProbeResult& p : s.probes) {
-        if (std::isnan(p.maxSigmaZZ))
-            throw InputError(InputLocation{file, 0, "probes.max_sigma_zz_kPa"}, "null",
+        const double value = deviator ? p.maxDeviator : p.maxSigmaZZ;
+        if (std::isnan(value))
+            throw InputError(InputLocation{file, 0, deviator ? "probes.stress_state.max_deviator_kPa"
+                                                             : "probes.max_sigma_zz_kPa"},
+                             deviator ? "absent" : "null",
                              "a computed stress: the case's coupling (" + s.coupling +
-                                 ") does not model soil stress");
+                                 ") does not model " + (deviator ? "the stress tensor" : "soil stress"));
         ProbeLine& line = byLateral[p.probe.lateral];
         line.label = p.probe.label;
         line.lateral = p.probe.lateral;
-        line.profile.push_back({p.probe.depth, p.maxSigmaZZ});
+        line.profile.push_back({p.probe.depth, value});
     }
     std::vector<ProbeLine> lines;
     for (auto& kv : byLateral) {

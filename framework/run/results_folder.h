@@ -44,8 +44,14 @@ struct ProbeLine {
     std::vector<DepthStress> profile;
 };
 
-/// The probe lines of a case, the centreline first, then by |lateral|. Throws InputError
+/// The probe lines of a case, the centreline first, then by |lateral|: the maximum σzz, or
+/// with `deviator` the maximum deviator stress σ1 − σ3 (stress_state). Throws InputError
 /// (naming `file`) for a null stress or two probes at one depth of a line.
-std::vector<ProbeLine> probeLines(const CaseSummary& summary, const std::string& file);
+std::vector<ProbeLine> probeLines(const CaseSummary& summary, const std::string& file,
+                                  bool deviator = false);
+
+/// Whether every probe of the case carries the deviator stress (a dynamic case of a
+/// coupling that recovers stress tensors).
+bool hasDeviatorStress(const CaseSummary& summary);
 
 } // namespace trackbed

@@ -1,7 +1,8 @@
 // The settlement over the design life (docs/settlement.md): the traffic of a settlement input
 // (settlement_input.h) on the cases it names, the Li–Selig plastic strain of every counted
-// soil layer (li_selig_settlement.h) from the computed maximum σzz at each probe depth, which
-// stands in for the cyclic deviator stress, integrated over depth line by line.
+// soil layer (li_selig_settlement.h) from the computed maximum deviator stress σ1 − σ3 at each
+// probe depth (σzz stands in where a case of the traffic has no stress tensor), integrated
+// over depth line by line.
 #include "framework/run/code_check_families.h"
 
 #include "common/input_error.h"
@@ -17,10 +18,13 @@ namespace trackbed {
 
 namespace {
 
-/// What σzz standing in for the deviator stress means, said in every result.
+/// What σ_d is, said in every result: the computed deviator, or σzz standing in for it.
+const char* const kTrueDeviatorNote =
+    "sigma_d is the computed maximum deviator stress sigma_1 - sigma_3 of the train-induced "
+    "stress tensor at each probe depth (stress_state.max_deviator_kPa; no self-weight)";
 const char* const kDeviatorNote =
-    "sigma_d is the computed maximum sigma_zz at each probe depth (the results carry no other "
-    "stress component): it stands in for the deviator stress sigma_1 - sigma_3, which it "
+    "sigma_d is the computed maximum sigma_zz at each probe depth (a case of the traffic "
+    "carries no stress tensor: a quasi-static case or another coupling): it stands in for the deviator stress sigma_1 - sigma_3, which it "
     "overestimates where the train's lateral stresses are compressive and underestimates "
     "where they are tensile (docs/settlement.md, \"sigma_zz for the deviator\")";
 
@@ -65,11 +69,11 @@ struct SharedPoints {
 };
 
 Envelope envelopeOf(const std::vector<const ResultsCase*>& cases, SharedPoints& shared,
-                    std::map<double, std::string>& labels) {
+                    std::map<double, std::string>& labels, bool deviator) {
     Envelope env;
     for (const ResultsCase* c : cases) {
         Envelope one;
-        for (const ProbeLine& line : probeLines(c->summary, c->summaryFile)) {
+        for (const ProbeLine& line : probeLines(c->summary, c->summaryFile, deviator)) {
             labels[line.lateral] = line.label;
             for (const DepthStress& p : line.profile) one[line.lateral][p.depth] = p.stress;
         }
@@ -141,6 +145,11 @@ nlohmann::json calcSettlementCheck(const ResultsFolder& folder, const std::strin
                 l.compressiveStrength = s.compressiveStrength;
             }
 
+    // The computed deviator where every case of the traffic has it; else σzz for all of them
+    // (one measure across the shares, so that their equivalent cycles add up).
+    bool deviator = true;
+    for (const auto& matched : casesOf)
+        for (const ResultsCase* c : matched) deviator = deviator && hasDeviatorStress(c->summary);
     // The envelope of each share's cases, all read at the same points.
     SharedPoints shared;
     std::map<double, std::string> labels;
@@ -148,7 +157,7 @@ nlohmann::json calcSettlementCheck(const ResultsFolder& folder, const std::strin
     std::vector<double> cycles;
     nlohmann::json mix = nlohmann::json::array();
     for (size_t j = 0; j < in.mix.size(); ++j) {
-        envelopes.push_back(envelopeOf(casesOf[j], shared, labels));
+        envelopes.push_back(envelopeOf(casesOf[j], shared, labels, deviator));
         cycles.push_back(axlePasses(in, in.mix[j]));
         nlohmann::json ids = nlohmann::json::array();
         for (const ResultsCase* c : casesOf[j]) ids.push_back(c->id);
@@ -215,7 +224,7 @@ nlohmann::json calcSettlementCheck(const ResultsFolder& folder, const std::strin
             {"mgt_per_year", in.mgtPerYear},
             {"years", in.years},
             {"cycles", "N = share x MGT per year x years x 1e6 / axle load (t): one cycle per axle pass"},
-            {"deviator_stress", kDeviatorNote},
+            {"deviator_stress", deviator ? kTrueDeviatorNote : kDeviatorNote},
             {"mix", mix},
             {"layers", soils},
             {"limits", {{"allowable_strain_percent", in.allowableStrain * 100.0},

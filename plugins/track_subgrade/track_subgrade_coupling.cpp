@@ -183,6 +183,21 @@ void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& ou
         out.probeUz[p] = uz[p];
         out.probeAz[p] = az[p];
     }
+    out.probeStress.resize(6 * np);
+    out.probeStrain.resize(6 * np);
+    if (rm.probeStressRows.rows() == static_cast<Eigen::Index>(6 * np)) {
+        const Eigen::VectorXd s6 =
+            rm.probeStressRows.leftCols(nd) * e.qd + rm.quasiStaticProbeStress * e.railLoads;
+        const Eigen::VectorXd e6 =
+            rm.probeStrainRows.leftCols(nd) * e.qd + rm.quasiStaticProbeStrain * e.railLoads;
+        for (size_t i = 0; i < 6 * np; ++i) {
+            out.probeStress[i] = -s6[static_cast<Eigen::Index>(i)]; // compression positive
+            out.probeStrain[i] = -e6[static_cast<Eigen::Index>(i)];
+        }
+    } else {
+        out.probeStress.clear();
+        out.probeStrain.clear();
+    }
     out.wheelLoads = e.load;
     std::vector<SimTK::Vec3> forces;
     force_->calcWheelForces(state, e, forces);

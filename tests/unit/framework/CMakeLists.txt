@@ -1,4 +1,4 @@
-trackbed_add_gtest(test_framework_parameters LABEL unit SOURCES test_parameters.cpp test_case_output.cpp test_finished_case_inputs.cpp test_step_fitting_output.cpp test_fixed_step_rk3.cpp test_fixed_step_verlet.cpp test_fixed_step_common.cpp test_integrator_stability.cpp test_process_model_store.cpp test_case_summary_json.cpp
+trackbed_add_gtest(test_framework_parameters LABEL unit SOURCES test_parameters.cpp test_case_output.cpp test_finished_case_inputs.cpp test_step_fitting_output.cpp test_fixed_step_rk3.cpp test_fixed_step_verlet.cpp test_fixed_step_common.cpp test_integrator_stability.cpp test_process_model_store.cpp test_case_summary_json.cpp test_stress_state.cpp
   LIBRARIES trackbed_framework SimTKsimbody SimTKmath SimTKcommon)
 
 # Monte Carlo over seeds: the t quantiles and sample statistics on hand-worked numbers, the

@@ -18,6 +18,9 @@ stopping rule's record).
      page tells a Python user to build them: d<depth>_y<lateral>_<quantity>_<unit> with the
      summary's probe depth and lateral offset written with format(v, "g"), three per probe in
      the order of the probes; ws<n>_<left|right>_kN for n = 1 … 4 × cars.
+  5. A dynamic track_subgrade case carries every probe's stress_state and rainflow.csv, whose
+     largest range per probe is the summary's, and whose deviator and octahedral shear obey
+     the bounds that hold between them at every instant.
 Exit 0 when every check holds; otherwise one line per failed check and exit 1.
 
 The validator is the jsonschema package (Debian python3-jsonschema, scripts/setup.sh): a
@@ -134,8 +137,8 @@ OPTIONAL = {
     ("safety", "max_Y_over_Q"): ("side",),
     ("inputs",): ("consist", "consist_fnv", "consist_vehicles_fnv", "vehicle_fnv"),
     # Per probe: present when the coupling states a resolved band (and, for the maximum,
-    # in dynamic cases only).
-    ("probes",): ("resolved_band_Hz", "max_az_resolved_m_s2"),
+    # in dynamic cases only); the stress state in dynamic cases of couplings with tensors.
+    ("probes",): ("resolved_band_Hz", "max_az_resolved_m_s2", "stress_state"),
     # A seed group's probe: the band when one is stated; the stopping record: where the
     # widest interval is, when there is one.
     ("seed_groups", "probes"): ("resolved_band_Hz",),
@@ -182,6 +185,45 @@ def check_columns(case_dir, summary):
               "%s: wheel-load columns %s" % (case_dir, names[1:]))
 
 
+def check_stress_state(case_dir, summary):
+    """A dynamic track_subgrade case carries the stress state, consistent with rainflow.csv."""
+    dynamic = "timing" in summary
+    with_state = [p for p in summary["probes"] if "stress_state" in p]
+    rainflow_path = os.path.join(case_dir, "rainflow.csv")
+    if not (dynamic and summary.get("coupling") == "track_subgrade"):
+        check(not with_state and not os.path.exists(rainflow_path),
+              "%s: a stress state in a case that is not a dynamic track_subgrade one" % case_dir)
+        return
+    check(len(with_state) == len(summary["probes"]) and os.path.exists(rainflow_path),
+          "%s: %d of %d probes carry stress_state, rainflow.csv %s" % (
+              case_dir, len(with_state), len(summary["probes"]),
+              "present" if os.path.exists(rainflow_path) else "missing"))
+    if not os.path.exists(rainflow_path):
+        return
+    largest, total = {}, {}
+    with open(rainflow_path, newline="", encoding="utf-8") as f:
+        for row in csv.DictReader(f):
+            i = int(float(row["probe"]))
+            largest[i] = max(largest.get(i, 0.0), float(row["range_kPa"]))
+            total[i] = total.get(i, 0.0) + float(row["cycles"])
+    for i, p in enumerate(summary["probes"]):
+        st = p.get("stress_state")
+        if st is None:
+            continue
+        # rainflow.csv holds 9 significant digits: 1e-6 relative is far above that.
+        check(abs(largest.get(i, -1.0) - st["rainflow_max_range_kPa"]) <= 1e-6 * max(1.0, st["rainflow_max_range_kPa"]),
+              "%s: probe %d rainflow.csv's largest range %s, the summary %s" % (
+                  case_dir, i, largest.get(i), st["rainflow_max_range_kPa"]))
+        check(st["rainflow_cycles"] <= total.get(i, 0.0) + 1e-9,
+              "%s: probe %d counts %s cycles, rainflow.csv has %s" % (case_dir, i, st["rainflow_cycles"], total.get(i)))
+        # At any instant √6/6 q ≤ τ_oct ≤ √2/3 q (q = σ1 − σ3; τ_oct over the principal
+        # differences a, b with a + b = q is smallest at a = b, largest at a = 0), so the
+        # maxima over the run obey the same bounds; 1e-9 relative is round-off.
+        q, t = st["max_deviator_kPa"], st["max_octahedral_shear_kPa"]
+        check(6 ** 0.5 / 6 * q * (1 - 1e-9) <= t <= 2 ** 0.5 / 3 * q * (1 + 1e-9),
+              "%s: probe %d octahedral shear %s outside [√6/6, √2/3] × deviator %s" % (case_dir, i, t, q))
+
+
 def main(argv):
     if len(argv) != 3:
         sys.stderr.write(__doc__)
@@ -216,6 +258,7 @@ def main(argv):
             summary = load(os.path.join(case_dir, "summary.json"))
             expect_valid(case_validator, summary, case_dir + "/summary.json")
             check_columns(case_dir, summary)
+            check_stress_state(case_dir, summary)
             cases[(name, entry["id"])] = summary
     statuses = [e["status"] for name in ("sweep", "sweep-failed") for e in sweeps[name]["cases"]]
     check(statuses.count("failed") == 1 and statuses.count("ok") == 3,

@@ -61,11 +61,15 @@ double handSelfWeightKPa(double z) {
 }
 
 /// The summary's σzz (kPa) along one lateral offset, interpolated linearly at depth z.
-double profileAt(const nlohmann::json& summary, double lateral, double z) {
+// The summary's maximum σzz (or, with `deviator`, its stress_state's maximum σ1 − σ3) at depth
+// z of the line at `lateral`, interpolated linearly between the probes.
+double profileAt(const nlohmann::json& summary, double lateral, double z, bool deviator = false) {
     std::vector<std::pair<double, double>> pts;
     for (const auto& p : summary["probes"])
         if (p["lateral_m"].get<double>() == lateral)
-            pts.emplace_back(p["depth_m"].get<double>(), p["max_sigma_zz_kPa"].get<double>());
+            pts.emplace_back(p["depth_m"].get<double>(),
+                             deviator ? p["stress_state"]["max_deviator_kPa"].get<double>()
+                                      : p["max_sigma_zz_kPa"].get<double>());
     std::sort(pts.begin(), pts.end());
     for (size_t i = 1; i < pts.size(); ++i)
         if (z <= pts[i].first) {
@@ -314,6 +318,8 @@ TEST(CheckCommand, SettlementFromTheSummaries) {
     ASSERT_EQ(st["mix"].size(), 1u);
     EXPECT_DOUBLE_EQ(st["mix"][0]["axle_passes"].get<double>(), 4e7);
     EXPECT_EQ(st["mix"][0]["cases"], nlohmann::json::array({"30t_100kmh_seed1"}));
+    EXPECT_NE(st["deviator_stress"].get<std::string>().find("deviator stress sigma_1 - sigma_3"),
+              std::string::npos);
     // small-track.toml: bedding_underlayer 0.7–3.0 m (CL), subgrade_body 3.0–9.0 m (CH).
     struct Soil { double top, bottom, a, b, m, strength; };
     const Soil cl{0.7, 3.0, 1.1, 0.16, 2.0, 150.0}, ch{3.0, 9.0, 1.2, 0.18, 2.4, 90.0};
@@ -331,8 +337,9 @@ TEST(CheckCommand, SettlementFromTheSummaries) {
             const Soil& soil = layer == "bedding_underlayer" ? cl : ch;
             EXPECT_GE(z, soil.top);
             EXPECT_LE(z, soil.bottom);
+            // A dynamic track_subgrade case: σ_d is the computed deviator σ1 − σ3.
             const double sigma = p["sigma_d_kPa"][0].get<double>();
-            EXPECT_NEAR(sigma, profileAt(s, y, z), 1e-9 * sigma);
+            EXPECT_NEAR(sigma, profileAt(s, y, z, true), 1e-9 * sigma);
             // Li & Selig with N = 4·10⁷, percent; a few powers: 1e-11 relative.
             const double strain = soil.a * std::pow(sigma / soil.strength, soil.m) * std::pow(4e7, soil.b);
             EXPECT_NEAR(p["strain_percent"].get<double>(), strain, 1e-11 * strain);
@@ -364,6 +371,8 @@ TEST(CheckCommand, SettlementOfMixedTrafficByEquivalentCycles) {
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const nlohmann::json st = nlohmann::json::parse(run.output)["settlement"];
     ASSERT_EQ(st["mix"].size(), 2u);
+    // The 5 km/h case is quasi-static (no stress tensor): σzz stands in for both shares.
+    EXPECT_NE(st["deviator_stress"].get<std::string>().find("stands in"), std::string::npos);
     EXPECT_DOUBLE_EQ(st["mix"][0]["axle_passes"].get<double>(), 2e7);
     EXPECT_DOUBLE_EQ(st["mix"][1]["axle_passes"].get<double>(), 2e7);
     const nlohmann::json s100 = readJson(dir / "30t_100kmh_seed1" / "summary.json");

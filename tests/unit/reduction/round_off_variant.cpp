@@ -23,6 +23,7 @@ FullModel renumberedModel(const FullModel& full, unsigned seed) {
     out.extraDamping = P * full.extraDamping * P.transpose();
     out.probeStressZZ = full.probeStressZZ * P.transpose();
     out.probeStress = full.probeStress * P.transpose();
+    out.probeStrain = full.probeStrain * P.transpose();
     out.probeDisplacement = full.probeDisplacement * P.transpose();
     for (auto& rail : out.rails)
         for (std::vector<int>* dofs : {&rail.uz, &rail.thetaY, &rail.uy, &rail.thetaZ})

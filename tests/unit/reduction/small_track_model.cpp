@@ -172,7 +172,7 @@ FullModel makeSmallTrackModel(const SmallTrackSettings& s) {
     // up relative to the lower: σ = kAxial (uz_upper − uz_lower) / h².
     const int iMid = nx / 2;
     const int jLeft = static_cast<int>(std::lround((railY[0] - y0) / h)), jCentre = ny / 2;
-    std::vector<Eigen::Triplet<double>> ts, tst, td;
+    std::vector<Eigen::Triplet<double>> ts, tst, tstrain, td;
     int p = 0;
     for (int j : {jLeft, jCentre})
         for (int l = 0; l < nz; ++l) {
@@ -184,11 +184,14 @@ FullModel makeSmallTrackModel(const SmallTrackSettings& s) {
             full.probes.push_back(probe);
             const int up = node[id(iMid, j, l)][2], down = node[id(iMid, j, l + 1)][2];
             const double f = kAxial / (h * h);
+            // Its strain: the spring's elongation over the layer height.
             ts.emplace_back(p, up, f);
             tst.emplace_back(6 * p + 2, up, f);
+            tstrain.emplace_back(6 * p + 2, up, 1.0 / h);
             if (down >= 0) {
                 ts.emplace_back(p, down, -f);
                 tst.emplace_back(6 * p + 2, down, -f);
+                tstrain.emplace_back(6 * p + 2, down, -1.0 / h);
             }
             for (int c = 0; c < 3; ++c) td.emplace_back(3 * p + c, node[id(iMid, j, l)][c], 1.0);
             ++p;
@@ -197,6 +200,8 @@ FullModel makeSmallTrackModel(const SmallTrackSettings& s) {
     full.probeStressZZ.setFromTriplets(ts.begin(), ts.end());
     full.probeStress.resize(6 * p, n);
     full.probeStress.setFromTriplets(tst.begin(), tst.end());
+    full.probeStrain.resize(6 * p, n);
+    full.probeStrain.setFromTriplets(tstrain.begin(), tstrain.end());
     full.probeDisplacement.resize(3 * p, n);
     full.probeDisplacement.setFromTriplets(td.begin(), td.end());
 

@@ -124,6 +124,15 @@ TEST_F(ModelReduction, StaticResponseEqualsFullOrderToRoundOff) {
                                 red.quasiStaticProbeDisplacementZ * P,
                             uzFull),
               tolerance);
+    // The stress and strain tensors at the probes follow the same split, to the same bound.
+    ASSERT_EQ(red.probeStressRows.rows(), 6 * static_cast<Eigen::Index>(full.probes.size()));
+    EXPECT_LT(relativeError(red.probeStressRows.leftCols(nd) * qd + red.quasiStaticProbeStress * P,
+                            full.probeStress * u),
+              tolerance);
+    EXPECT_LT(relativeError(red.probeStrainRows.leftCols(nd) * qd + red.quasiStaticProbeStrain * P,
+                            full.probeStrain * u),
+              tolerance);
+    EXPECT_LT(relativeError(red.probeStressRows * q, full.probeStress * u), ritzTolerance);
     Eigen::VectorXd railFull(red.railDofCount()), railSplit(red.railDofCount());
     for (int r = 0; r < 2; ++r)
         for (size_t i = 0; i < full.rails[r].x.size(); ++i) {

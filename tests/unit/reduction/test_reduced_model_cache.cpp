@@ -77,6 +77,11 @@ TEST_F(ReducedModelCache, RoundTripIsBitExact) {
     EXPECT_EQ(loaded->probeDisplacementZRows, model_->probeDisplacementZRows);
     EXPECT_EQ(loaded->quasiStaticRailFlexibility, model_->quasiStaticRailFlexibility);
     EXPECT_EQ(loaded->quasiStaticProbeStressZZ, model_->quasiStaticProbeStressZZ);
+    EXPECT_EQ(loaded->probeStressRows, model_->probeStressRows);
+    EXPECT_EQ(loaded->probeStrainRows, model_->probeStrainRows);
+    EXPECT_EQ(loaded->quasiStaticProbeStress, model_->quasiStaticProbeStress);
+    EXPECT_EQ(loaded->quasiStaticProbeStrain, model_->quasiStaticProbeStrain);
+    EXPECT_EQ(loaded->probeStressRows.rows(), 6 * static_cast<Eigen::Index>(model_->probes.size()));
     ASSERT_EQ(loaded->probes.size(), model_->probes.size());
     EXPECT_EQ(loaded->probes.back().label, model_->probes.back().label);
     EXPECT_EQ(loaded->method, model_->method);
