@@ -65,7 +65,8 @@ def test_a_rerun_reuses_finished_cases_and_another_format_reruns_them(both_sweep
     assert os.stat(os.path.join(case, "summary.json")).st_mtime_ns == before, "same inputs: reused"
     trackbed.run_scenario("heavy-haul-study", dict(SMALL_RUN, output_format="hdf5"), out=copy, cache=CACHE)
     assert os.stat(os.path.join(case, "summary.json")).st_mtime_ns != before, "another format: run again"
-    assert sorted(os.listdir(case)) == ["results.h5", "summary.json"]
+    # The histories and wheel loads only in results.h5; rainflow.csv (small) in every format.
+    assert sorted(os.listdir(case)) == ["rainflow.csv", "results.h5", "summary.json"]
     assert trackbed.case_summary(case)["inputs"]["output_format"] == "hdf5"
     # The report reads the histories from results.h5 alone: its history plot data has every row.
     with open(os.path.join(copy, "plots", "history_sigma_zz_kPa.dat")) as f:
