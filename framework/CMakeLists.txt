@@ -43,3 +43,24 @@ set_target_properties(trackbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINA
 # NDEBUG undefined (see the top-level CMakeLists.txt), Eigen's checks off.
 target_compile_options(trackbed_framework INTERFACE -UNDEBUG)
 target_compile_definitions(trackbed_framework INTERFACE EIGEN_NO_DEBUG)
+
+# Distributed sweeps: `mpirun -n N trackbed run …` shares a sweep's cases among the ranks
+# (framework/mpi/, docs/cluster.md). Optional: without MPI the build goes on and `trackbed run`
+# refuses to be started by an MPI launcher with several processes.
+option(TRACKBED_MPI "Build the MPI task farm of `trackbed run` when MPI is found" ON)
+if(TRACKBED_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON) # MPI's C API only; its deprecated C++ bindings are not used
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(TRACKBED_MPI AND MPI_CXX_FOUND)
+  file(GLOB MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+  add_library(trackbed_mpi STATIC ${MPI_SOURCES})
+  target_link_libraries(trackbed_mpi PUBLIC trackbed_framework MPI::MPI_CXX PRIVATE trackbed_warnings)
+  target_link_libraries(trackbed PRIVATE trackbed_mpi)
+  target_compile_definitions(trackbed PRIVATE TRACKBED_HAVE_MPI=1)
+  set(TRACKBED_HAVE_MPI ON CACHE INTERNAL "trackbed run shares sweeps among MPI ranks")
+  message(STATUS "MPI ${MPI_CXX_VERSION} found: mpirun -n N trackbed run … shares the cases")
+else()
+  set(TRACKBED_HAVE_MPI OFF CACHE INTERNAL "trackbed run shares sweeps among MPI ranks")
+  message(STATUS "MPI not found or TRACKBED_MPI=OFF: trackbed run works on one process only (--jobs)")
+endif()

@@ -169,10 +169,7 @@ std::vector<size_t> reuseFinishedCases(const std::vector<CaseSpec>& cases, Model
             changed = changedInput(text, caseInputsJson(cases[i], modelHash[modelKey(cases[i])]));
             if (changed.empty()) {
                 try {
-                    results[i].summary = caseSummaryFromJson(text, folder + "/summary.json");
-                    results[i].spec = cases[i];
-                    results[i].ok = true;
-                    results[i].folder = folder;
+                    results[i] = finishedCaseResult(cases[i], options.run.outDir);
                     continue;
                 } catch (const std::exception& e) {
                     changed = e.what(); // a summary of an older format: run the case again
@@ -320,9 +317,7 @@ namespace {
 /// reused, the others run `jobs` at a time.
 std::vector<CaseResult> runScenarioCases(const Scenario& scenario, const ParameterSet& params,
                                          const SweepOptions& options, const RunSettings& run, Registry& registry) {
-    std::vector<CaseSpec> cases = scenario.cases(params);
-    resolveDataFiles(cases);
-    requireDistinctIds(cases, options.scenarioName);
+    const std::vector<CaseSpec> cases = sweepCases(scenario, params, options.scenarioName);
     checkCouplingsAndVehicles(cases, registry);
     ModelHashes modelHash = prepareTrackModels(cases, run, registry, options.quiet);
 
@@ -333,11 +328,30 @@ std::vector<CaseResult> runScenarioCases(const Scenario& scenario, const Paramet
                      cases.size() - todo.size(), todo.size());
     }
     prepareOutputFolder(options.run.outDir);
-    runCasesInParallel(cases, todo, run, registry, options, results);
+    if (options.scheduler) options.scheduler(CaseBatch{params, cases, todo, results}, run, registry);
+    else runCasesInParallel(cases, todo, run, registry, options, results);
     return results;
 }
 
 } // namespace
+
+std::vector<CaseSpec> sweepCases(const Scenario& scenario, const ParameterSet& params,
+                                 const std::string& scenarioName) {
+    std::vector<CaseSpec> cases = scenario.cases(params);
+    resolveDataFiles(cases);
+    requireDistinctIds(cases, scenarioName);
+    return cases;
+}
+
+CaseResult finishedCaseResult(const CaseSpec& spec, const std::string& outDir) {
+    const std::string folder = (fs::path(outDir) / spec.id).string();
+    CaseResult result;
+    result.summary = caseSummaryFromJson(readFile(folder + "/summary.json"), folder + "/summary.json");
+    result.spec = spec;
+    result.ok = true;
+    result.folder = folder;
+    return result;
+}
 
 int runSweep(const Scenario& scenario, const ParameterSet& params, const SweepOptions& options,
              Registry& registry) {
