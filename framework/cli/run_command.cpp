@@ -134,7 +134,7 @@ SweepOutcome runSweepOnRanks(const RunOptions& o) {
     };
     if (!launchedByMpi()) return alone();
 #ifdef TRACKBED_HAVE_MPI
-    mpi::MpiSession session;
+    mpi::MpiSession session(std::chrono::seconds(o.rankTimeoutSeconds));
     if (session.size() == 1) return alone();
     RunOptions perRank = o;
     perRank.jobs = o.jobs > 0 ? o.jobs : 1;

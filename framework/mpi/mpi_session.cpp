@@ -1,6 +1,7 @@
 #include "framework/mpi/mpi_session.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -14,7 +15,7 @@ constexpr std::chrono::milliseconds kPollInterval{5};
 
 } // namespace
 
-MpiSession::MpiSession() {
+MpiSession::MpiSession(std::chrono::seconds endTimeout) : endTimeout_(endTimeout) {
     int provided = 0;
     if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
         throw std::runtime_error("MPI_Init_thread failed");
@@ -32,15 +33,24 @@ MpiSession::~MpiSession() {
     // first, so that ranks done early do not spin while rank 0 writes the report.
     MPI_Request barrier = MPI_REQUEST_NULL;
     MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
-    waitPolitely(barrier);
+    if (!waitPolitely(barrier, rank_ == 0 ? std::optional(endTimeout_) : std::nullopt)) {
+        std::fprintf(stderr,
+                     "trackbed: a rank did not reach the end of the job within %lld s (--rank-timeout); "
+                     "ending the job\n",
+                     static_cast<long long>(endTimeout_.count()));
+        std::fflush(stderr);
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    }
     MPI_Finalize();
 }
 
-void waitPolitely(MPI_Request& request) {
+bool waitPolitely(MPI_Request& request, std::optional<std::chrono::seconds> timeout) {
+    const auto start = std::chrono::steady_clock::now();
     for (;;) {
         int done = 0;
         MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-        if (done) return;
+        if (done) return true;
+        if (timeout && std::chrono::steady_clock::now() - start > *timeout) return false;
         std::this_thread::sleep_for(kPollInterval);
     }
 }

@@ -16,7 +16,9 @@ namespace trackbed::mpi {
 
 class MpiSession {
 public:
-    MpiSession();
+    /// `endTimeout`: how long rank 0 waits at the end for the other ranks before it ends the
+    /// job (MPI_Abort) with a message; the other ranks wait for rank 0 as long as it takes.
+    explicit MpiSession(std::chrono::seconds endTimeout);
     /// Waits (politely) for every rank to arrive here, then finalizes MPI.
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
@@ -28,13 +30,14 @@ public:
 private:
     int rank_ = 0;
     int size_ = 1;
+    std::chrono::seconds endTimeout_;
 };
 
 /// How long a waiting rank sleeps between two looks at its messages.
 std::chrono::milliseconds pollInterval();
 
-/// Completes `request` by testing it every pollInterval().
-void waitPolitely(MPI_Request& request);
+/// Completes `request` by testing it every pollInterval(); false if `timeout` passes first.
+bool waitPolitely(MPI_Request& request, std::optional<std::chrono::seconds> timeout = std::nullopt);
 
 /// A text message received from `source` (MPI_ANY_SOURCE for any) with `tag`, if one is
 /// waiting; never blocks.

@@ -49,21 +49,18 @@ TaskFarmCoordinator::TaskFarmCoordinator(int size, int localJobs, std::chrono::s
 void TaskFarmCoordinator::checkRanksAlive() {
     const Clock::time_point now = Clock::now();
     while (std::optional<Message> beat = tryReceive(MPI_ANY_SOURCE, kHeartbeatTag)) lastHeard_[beat->source] = now;
-    for (const auto& [rank, cases] : casesOfRank_) {
-        if (cases.empty()) continue;
-        const auto heard = lastHeard_.find(rank);
-        if (heard == lastHeard_.end()) {
-            lastHeard_[rank] = now;
-            continue;
-        }
+    for (int rank = 1; rank < size_; ++rank) {
+        // Not heard of yet: counted from its first look here (heartbeats queued while rank 0
+        // built the model come in with the first look).
+        const auto heard = lastHeard_.try_emplace(rank, now).first;
         if (now - heard->second <= rankTimeout_) continue;
         std::string ids;
-        for (const std::string& id : cases) ids += (ids.empty() ? "" : ", ") + id;
+        for (const std::string& id : casesOfRank_[rank]) ids += (ids.empty() ? "" : ", ") + id;
         std::fprintf(stderr,
-                     "trackbed: rank %d has not answered for %lld s (--rank-timeout) while running %s; "
-                     "ending the job. Finished cases are kept: run the same command again to finish "
-                     "the sweep.\n",
-                     rank, static_cast<long long>(rankTimeout_.count()), ids.c_str());
+                     "trackbed: rank %d has not answered for %lld s (--rank-timeout) while %s; ending the "
+                     "job. Finished cases are kept: run the same command again to finish the sweep.\n",
+                     rank, static_cast<long long>(rankTimeout_.count()),
+                     ids.empty() ? "waiting for a case" : ("running " + ids).c_str());
         std::fflush(stderr);
         MPI_Abort(MPI_COMM_WORLD, 1);
     }

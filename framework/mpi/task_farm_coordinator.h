@@ -3,9 +3,10 @@
 // out one at a time to the worker slots that ask and to rank 0's own threads, and returns
 // when every result is in. Worker slots that ask while nothing is left wait for the next
 // batch; stopWorkers tells each of them to stop once the sweep is over (or has failed).
-// A rank that holds cases and has sent nothing for `rankTimeout` ends the job (MPI_Abort)
-// with a message naming it and its cases: its case folders are then `.partial` and rerun by
-// the next run, which cannot happen safely while the silent rank might still write them.
+// A rank that has sent nothing for `rankTimeout` (it sends a heartbeat every few seconds,
+// running a case or not) ends the job (MPI_Abort) with a message naming it and its cases:
+// their folders stay `.partial` and the next run runs them. Giving its cases to another rank
+// instead would not be safe: the silent rank might wake up and write the same folders.
 #pragma once
 
 #include "framework/mpi/mpi_session.h"
@@ -45,7 +46,7 @@ private:
         nlohmann::json result; ///< null on a slot's first request
     };
     std::optional<Request> tryReceiveRequest();
-    /// Takes the heartbeats that have come in; MPI_Abort if a rank holding cases is silent.
+    /// Takes the heartbeats that have come in; MPI_Abort if a rank is silent.
     void checkRanksAlive();
 
     int size_;

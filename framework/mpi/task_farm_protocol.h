@@ -9,7 +9,7 @@
 //       seed list), from which the worker makes the same case list as rank 0.
 //   worker → rank 0, kHeartbeatTag: "" every kHeartbeatInterval, from the worker's main
 //       thread, which never runs a case: a rank that stops sending (stopped, hung, its node
-//       cut off) while it holds cases is given up after --rank-timeout.
+//       cut off) is given up after --rank-timeout.
 #pragma once
 
 #include <chrono>

@@ -38,3 +38,22 @@ if(TRACKBED_BUILD_BENCH)
   add_dependencies(test_robustness_writable_folders bench_reduction bench_track_model bench_vehicles
     trackbed-bench)
 endif()
+
+# Distributed sweeps (docs/cluster.md), on a tiny sweep whose track model comes from the
+# results_sample fixture: mpirun --oversubscribe -n 3 against --jobs 2 byte for byte and bad
+# input under mpirun (unit, about 20 s on 2 cores); a killed rank and a silent rank, each
+# rerun to completion (validation, about 40 s).
+if(TRACKBED_HAVE_MPI)
+  trackbed_add_gtest(test_robustness_mpi_sweep_summary LABEL unit SOURCES test_mpi_sweep_summary.cpp TIMEOUT 300)
+  trackbed_add_gtest(test_robustness_mpi_sweep_interrupted LABEL validation SOURCES test_mpi_sweep_interrupted.cpp
+    TIMEOUT 900)
+  foreach(t test_robustness_mpi_sweep_summary test_robustness_mpi_sweep_interrupted)
+    target_compile_definitions(${t} PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>"
+      TRACKBED_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+      RESULTS_SAMPLE_CACHE="${PROJECT_BINARY_DIR}/tests/unit/framework/results-sample/cache")
+    add_dependencies(${t} ${ROBUSTNESS_RUN_DEPS})
+    # mpirun refuses to start as root without both (CI containers run as root).
+    set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED results_sample
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()
