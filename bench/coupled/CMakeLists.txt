@@ -9,3 +9,7 @@ set_target_properties(trackbed-bench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin" # trackbed's (framework/CMakeLists.txt)
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS trackbed-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# montecarlo runs `mpirun -n R trackbed run …`: the launcher CMake found (framework/CMakeLists.txt).
+if(TRACKBED_HAVE_MPI)
+  target_compile_definitions(trackbed-bench PRIVATE TRACKBED_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

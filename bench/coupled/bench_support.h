@@ -43,5 +43,6 @@ double fittedExponent(const std::vector<double>& x, const std::vector<double>& y
 void addCoupledBench(CLI::App& bench); // coupled_bench.cpp
 void addStudyBench(CLI::App& bench);   // study_bench.cpp
 void addScalingBench(CLI::App& bench); // scaling_bench.cpp
+void addMonteCarloBench(CLI::App& bench); // montecarlo_bench.cpp
 
 } // namespace trackbed::bench

@@ -1,5 +1,5 @@
 // trackbed-bench — the coupled-run benchmarks (bench/README.md), run as
-// `trackbed bench coupled|study|scaling …`: the `trackbed` program hands its arguments after
+// `trackbed bench coupled|study|scaling|montecarlo …`: the `trackbed` program hands its arguments after
 // `bench` to this program, which lies beside it (framework/cli/bench_command.cpp). Each
 // benchmark prints its figures and ends with one line holding a JSON object. Exit codes as
 // `trackbed`'s: 0 success, 2 bad input, 1 anything else.
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
         trackbed::bench::addCoupledBench(bench);
         trackbed::bench::addStudyBench(bench);
         trackbed::bench::addScalingBench(bench);
+        trackbed::bench::addMonteCarloBench(bench);
         try {
             bench.parse(argc, argv);
         } catch (const CLI::ParseError& e) {

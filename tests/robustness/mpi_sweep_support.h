@@ -46,9 +46,13 @@ inline std::string sweepArgs(const std::string& sweep, const std::string& out, c
     return tinyRunArgs(out, sweep + " --cache '" + cache + "' " + extra);
 }
 
-// `mpirun --oversubscribe -n 3 trackbed ARGS` through the shell (stdout discarded).
+// `mpirun --oversubscribe --bind-to none -n 3 trackbed ARGS` through the shell (stdout
+// discarded). Unbound: on a machine with 3 cores or more Open MPI would bind each rank to one,
+// OpenBLAS would run one thread per rank where the --jobs process runs one per core, and the
+// results would differ at round-off (docs/cluster.md).
 inline std::string mpirunCommand(const std::string& args, const std::string& errFile) {
-    return std::string("exec '") + TRACKBED_MPIEXEC + "' --oversubscribe -n 3 '" + TRACKBED_CLI + "' " + args +
+    return std::string("exec '") + TRACKBED_MPIEXEC + "' --oversubscribe --bind-to none -n 3 '" + TRACKBED_CLI +
+           "' " + args +
            " > /dev/null 2> '" + errFile + "'";
 }
 
