@@ -5,7 +5,8 @@
 // MPI efficiency (wall with --jobs R / wall with R ranks), whether the two sweep summaries
 // are byte-identical, each run's peak memory per process, and the wall time of the full
 // Monte Carlo (every axle load and speed of the study × --full-seeds seeds) extrapolated
-// from the sample; then one JSON line.
+// from the sample; then one JSON line. With --repeat N each side runs N times, in
+// alternating order, and the figures are medians.
 //
 // The default sample is one axle load (30 t) at every speed of the study with one seed: it
 // finishes in minutes on 2 cores and holds the study's mix of case lengths (a case's wall
@@ -47,6 +48,7 @@ struct MonteCarloOptions {
     int seeds = 1;
     int fullSeeds = 20;
     int ranks = 2;
+    int repeat = 1;
     std::string cache = "bench-cache";
     std::string out;
     std::string mpiexec =
@@ -186,33 +188,62 @@ void runMonteCarlo(const MonteCarloOptions& o) {
         throw std::runtime_error("montecarlo: preparing the model failed: " + readText(out / "prepare.err"));
 
     // 2. The same cases as one process with --jobs R, and as R ranks of one case each.
+    //    With --repeat N the pair runs N times, in alternating order (--jobs first, then MPI
+    //    first, …) so that a change of the machine's load does not favour one side; each run
+    //    writes a fresh folder and the medians are reported.
     const std::string jobsName = "jobs" + std::to_string(o.ranks);
     const std::string mpiName = "mpi" + std::to_string(o.ranks);
-    const Measured jobs = runMeasured(runCommand("", jobsName, " --jobs " + std::to_string(o.ranks)));
-    if (jobs.exitCode != 0)
-        throw std::runtime_error("montecarlo: the --jobs run failed: " + readText(out / (jobsName + ".err")));
-    const Measured mpi = runMeasured(runCommand(quoted(o.mpiexec) + " -n " + std::to_string(o.ranks) + " " +
-                                                    o.mpiArgs + " ",
-                                                mpiName, ""));
-    if (mpi.exitCode != 0)
-        throw std::runtime_error("montecarlo: the MPI run failed (exit " + std::to_string(mpi.exitCode) + "): " +
-                                 readText(out / (mpiName + ".err")));
-    const bool sameSummary = readText(out / jobsName / "summary.json") == readText(out / mpiName / "summary.json");
+    std::vector<double> jobsWalls, mpiWalls, efficiencies;
+    Measured jobs, mpi;
+    bool sameSummary = true;
+    for (int round = 0; round < o.repeat; ++round) {
+        auto runJobs = [&] {
+            fs::remove_all(out / jobsName);
+            jobs = runMeasured(runCommand("", jobsName, " --jobs " + std::to_string(o.ranks)));
+            if (jobs.exitCode != 0)
+                throw std::runtime_error("montecarlo: the --jobs run failed: " + readText(out / (jobsName + ".err")));
+        };
+        auto runMpi = [&] {
+            fs::remove_all(out / mpiName);
+            mpi = runMeasured(
+                runCommand(quoted(o.mpiexec) + " -n " + std::to_string(o.ranks) + " " + o.mpiArgs + " ", mpiName, ""));
+            if (mpi.exitCode != 0)
+                throw std::runtime_error("montecarlo: the MPI run failed (exit " + std::to_string(mpi.exitCode) +
+                                         "): " + readText(out / (mpiName + ".err")));
+        };
+        if (round % 2 == 0) {
+            runJobs();
+            runMpi();
+        } else {
+            runMpi();
+            runJobs();
+        }
+        sameSummary = sameSummary &&
+                      readText(out / jobsName / "summary.json") == readText(out / mpiName / "summary.json");
+        jobsWalls.push_back(jobs.wallSeconds);
+        mpiWalls.push_back(mpi.wallSeconds);
+        efficiencies.push_back(jobs.wallSeconds / mpi.wallSeconds);
+        std::printf("  round %d: --jobs %d %.1f s, %d ranks %.1f s, efficiency %.3f\n", round + 1, o.ranks,
+                    jobs.wallSeconds, o.ranks, mpi.wallSeconds, efficiencies.back());
+    }
+    jobs.wallSeconds = median(jobsWalls);
+    mpi.wallSeconds = median(mpiWalls);
 
     // 3. Figures.
     const double cores = o.ranks;
     const double jobsPerHour = sampleCount.all() / jobs.wallSeconds * 3600;
     const double mpiPerHour = sampleCount.all() / mpi.wallSeconds * 3600;
-    const double efficiency = jobs.wallSeconds / mpi.wallSeconds;
+    const double efficiency = median(efficiencies);
     const double fullEstimate = jobs.wallSeconds * double(fullCount.dynamic) / double(sampleCount.dynamic);
     std::printf("montecarlo: %zu cases (%zu dynamic: axle loads %s, %d seed(s)), model prepared in %.1f s\n",
                 sampleCount.all(), sampleCount.dynamic, o.axleLoads.c_str(), o.seeds, prepare.wallSeconds);
+    std::printf("  medians of %d round(s):\n", o.repeat);
     std::printf("  --jobs %d:   %7.1f s wall, %6.0f cases/h (%5.0f per core), peak RSS %.2f GiB\n", o.ranks,
                 jobs.wallSeconds, jobsPerHour, jobsPerHour / cores, jobs.peakRssGiB);
     std::printf("  mpirun -n %d: %7.1f s wall, %6.0f cases/h (%5.0f per core), peak RSS %.2f GiB per rank\n",
                 o.ranks, mpi.wallSeconds, mpiPerHour, mpiPerHour / cores, mpi.peakRssGiB);
-    std::printf("  MPI efficiency (wall --jobs %d / wall %d ranks): %.3f; sweep summaries %s\n", o.ranks, o.ranks,
-                efficiency, sameSummary ? "byte-identical" : "DIFFER");
+    std::printf("  MPI efficiency (wall --jobs %d / wall %d ranks, median of %d): %.3f; sweep summaries %s\n",
+                o.ranks, o.ranks, o.repeat, efficiency, sameSummary ? "byte-identical" : "DIFFER");
     std::printf("  full Monte Carlo: %zu cases (%zu dynamic, %d seeds; %zu x %d = %zu nominal, the static "
                 "references unseeded): about %.0f s (%.1f h) with --jobs %d, extrapolated from this sample's "
                 "wall by the ratio of dynamic cases\n",
@@ -226,6 +257,9 @@ void runMonteCarlo(const MonteCarloOptions& o) {
     j["axle_loads"] = o.axleLoads;
     j["seeds"] = o.seeds;
     j["ranks"] = o.ranks;
+    j["repeat"] = o.repeat;
+    j["jobs_walls_s"] = jobsWalls;
+    j["mpi_walls_s"] = mpiWalls;
     j["model_prepare_s"] = prepare.wallSeconds;
     j["jobs_wall_s"] = jobs.wallSeconds;
     j["mpi_wall_s"] = mpi.wallSeconds;
@@ -258,6 +292,8 @@ void addMonteCarloBench(CLI::App& bench) {
         ->check(CLI::Range(1, 1000));
     mc->add_option("--ranks", o->ranks, "MPI ranks, and --jobs of the single-process run (default 2)")
         ->check(CLI::Range(1, 256));
+    mc->add_option("--repeat", o->repeat, "runs of each side, alternating which goes first; medians (default 1)")
+        ->check(CLI::Range(1, 100));
     mc->add_option("--cache", o->cache, "reduced-model cache folder");
     mc->add_option("--out", o->out, "output folder (default: a fresh temporary folder)");
     mc->add_option("--mpiexec", o->mpiexec, "the MPI launcher (default: the one CMake found)");
