@@ -270,22 +270,40 @@ StaticBlock staticBlock(const FullModel& full, const SparseCholesky& kFactor,
     return s;
 }
 
-// M S for a block's start S: the previous block, or Q0 V0 (V0: the lowest Ritz vectors of the
-// static block) formed chunk by chunk inside the product, never as a whole n × b0 matrix.
-Eigen::MatrixXd massTimesStart(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
-                               const Eigen::MatrixXd& V0, const Eigen::MatrixXd* start) {
+// A S for a block's start S (A: the mass, or the dashpots' damping): the previous block, or
+// Q0 V0 (V0: the lowest Ritz vectors of the static block) formed chunk by chunk inside the
+// product, never as a whole n × b0 matrix.
+Eigen::MatrixXd operatorTimesStart(const SparseMatrix& A, const Eigen::MatrixXd& Q0,
+                                   const Eigen::MatrixXd& V0, const Eigen::MatrixXd* start) {
     const Eigen::Index cols = start ? start->cols() : V0.cols();
-    Eigen::MatrixXd R(M.rows(), cols), S;
+    Eigen::MatrixXd R(A.rows(), cols), S;
     for (Eigen::Index c0 = 0; c0 < cols; c0 += chunkColumns) {
         const Eigen::Index k = std::min(chunkColumns, cols - c0);
         if (start) {
-            R.middleCols(c0, k).noalias() = M * start->middleCols(c0, k);
+            R.middleCols(c0, k).noalias() = A * start->middleCols(c0, k);
         } else {
-            S.resize(M.rows(), k);
+            S.resize(A.rows(), k);
             assignTallProduct(S, Q0, V0.middleCols(c0, k));
-            R.middleCols(c0, k).noalias() = M * S;
+            R.middleCols(c0, k).noalias() = A * S;
         }
     }
+    return R;
+}
+
+// The right-hand sides of a Krylov block: M S, and beside it C_extra S when the dashpots'
+// directions are wanted. The frequency response (K + iωC − ω²M)⁻¹ F = K⁻¹F − iω K⁻¹C K⁻¹F
+// + O(ω²): the Rayleigh part of C maps the basis into itself and the Krylov sequence, but
+// the dashpots' term K⁻¹ C_extra X enters at first order in ω and lies in neither (the
+// second-order Krylov space of Bai & Su 2005, SIAM J. Matrix Anal. Appl. 26(3)).
+Eigen::MatrixXd blockRightHandSides(const FullModel& full, const Eigen::MatrixXd& Q0,
+                                    const Eigen::MatrixXd& V0, const Eigen::MatrixXd* start,
+                                    bool withDashpots) {
+    Eigen::MatrixXd R = operatorTimesStart(full.mass, Q0, V0, start);
+    if (!withDashpots) return R;
+    const Eigen::MatrixXd RC = operatorTimesStart(full.extraDamping, Q0, V0, start);
+    const Eigen::Index k = R.cols();
+    R.conservativeResize(Eigen::NoChange, k + RC.cols());
+    R.rightCols(RC.cols()) = RC;
     return R;
 }
 
@@ -308,7 +326,8 @@ void shiftedSolve(const FullModel& full, const SparseCholesky& solver, double si
 // is left, which ends the sequence.
 Eigen::MatrixXd deflatedBlock(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
                               const std::vector<Eigen::MatrixXd>& Z, Eigen::MatrixXd R,
-                              const ReductionSettings& settings, ReductionStatistics& stats) {
+                              const ReductionSettings& settings, Eigen::Index maxKeep,
+                              ReductionStatistics& stats) {
     // Unit M-norm columns, so residual norms below are fractions of the original.
     const Eigen::VectorXd norms = gram(M, R, R).diagonal().cwiseSqrt();
     for (Eigen::Index j = 0; j < R.cols(); ++j) R.col(j) /= norms[j];
@@ -322,7 +341,7 @@ Eigen::MatrixXd deflatedBlock(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
     const double floor = settings.deflationTolerance * settings.deflationTolerance;
     Eigen::Index keep = 0;
     while (keep < sigmaR.size() && sigmaR[sigmaR.size() - 1 - keep] > floor &&
-           keep < settings.krylovBlockSize)
+           keep < maxKeep)
         ++keep;
     stats.deflatedVectors += static_cast<int>(R.cols() - keep);
     if (keep == 0) return {};
@@ -362,10 +381,14 @@ void appendKrylovSequence(const FullModel& full, const SparseCholesky& kFactor, 
     }
     // start points into Z (reserved by the caller: no reallocation while a block reads it).
     const Eigen::MatrixXd* start = nullptr;
+    const bool dashpots = full.extraDamping.nonZeros() > 0;
     for (int block = 0; block < settings.krylovBlocks; ++block) {
-        Eigen::MatrixXd R = massTimesStart(full.mass, Q0, V0, start);
+        const bool withDashpots = dashpots && block < settings.dashpotBlocks;
+        const Eigen::Index maxKeep = settings.krylovBlockSize * (withDashpots ? 2 : 1);
+        Eigen::MatrixXd R = blockRightHandSides(full, Q0, V0, start, withDashpots);
         shiftedSolve(full, *solver, sigma, fHz, R);
-        Eigen::MatrixXd Znew = deflatedBlock(full.mass, Q0, Z, std::move(R), settings, stats);
+        Eigen::MatrixXd Znew =
+            deflatedBlock(full.mass, Q0, Z, std::move(R), settings, maxKeep, stats);
         if (Znew.cols() == 0) break;
         stats.krylovVectors += static_cast<int>(Znew.cols());
         Z.push_back(std::move(Znew));
@@ -553,7 +576,7 @@ std::string ReductionSettings::describe() const {
     s.precision(17);
     s << "krylovBlocks=" << krylovBlocks << "\nkrylovBlockSize=" << krylovBlockSize
       << "\ndeflationTolerance=" << deflationTolerance << "\ndynamicCutoffHz=" << dynamicCutoffHz
-      << "\ncutoffGapWindow=" << cutoffGapWindow
+      << "\ncutoffGapWindow=" << cutoffGapWindow << "\ndashpotBlocks=" << dashpotBlocks
       << "\nshiftFrequenciesHz=";
     for (double f : shiftFrequenciesHz) s << f << " ";
     s << "\n";

@@ -55,6 +55,16 @@ struct ReductionSettings {
     /// Empty: shift 0 only (the default: shifts 0, 25, 50, 75, 100 Hz measured worse on the
     /// meshed test track, and each needs a slow indefinite LDLᵀ factor of K − σM).
     std::vector<double> shiftFrequenciesHz;
+    /// The first dashpotBlocks Krylov blocks of each sequence solve for C_extra S (the
+    /// absorbing dashpots and fastener dampers) beside M S and keep up to twice
+    /// krylovBlockSize directions: the dashpots' response enters the frequency response at
+    /// first order in ω, which M-Krylov vectors do not hold (docs/reduction.md, "Dashpot
+    /// directions"). 1: measured on the default track (viscous-spring base, six blocks) under
+    /// broadband wheel forces, bedding-surface acceleration reduced/full in 10–20 Hz 0.99/1.00
+    /// (centreline/rail) against 1.31/1.15 without, every probe within 6 % up to 20 Hz; the
+    /// basis grows from 1 344 to 1 808 coordinates (832 to 1 220 dynamic), as nine plain
+    /// blocks do, which reach only 1.12/1.06 in 1–50 Hz.
+    int dashpotBlocks = 1;
 
     /// Canonical text of every setting (part of the cache key).
     std::string describe() const;

@@ -19,9 +19,11 @@ struct ResolvedBandRule {
     /// J. Soil Mech. Found. Div. ASCE 99(SM5), 421–427) recommend 8 to 10.
     double elementsPerWavelength = 8.0;
     /// Upper limit of the band in which the reduced model is verified against full order at
-    /// every probe depth under broadband wheel forces (docs/reduction.md, "Verified band";
-    /// tests/validation/reduction: the reduced model within 10 % of full order by band).
-    double reductionVerifiedHz = 50.0;
+    /// every probe depth under broadband wheel forces (docs/reduction.md, "Dashpot
+    /// directions"; test_reduction_broadband_default_track: within 10 % of full order in each
+    /// of 1–5, 5–10, 10–20 Hz, measured within 6 %). 20 Hz: at 20–30 Hz the bedding surface's
+    /// acceleration is 11 % and its σzz 14 % high on the centreline.
+    double reductionVerifiedHz = 20.0;
 
     /// One sentence saying how the band is decided (summary.json resolved_band_basis).
     std::string describe() const;

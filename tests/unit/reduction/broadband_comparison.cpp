@@ -13,8 +13,11 @@
 
 namespace trackbed::track::testing {
 
+// Below 50 Hz split in five: a band's RMS is dominated by its loudest part, so an error in
+// 10–20 Hz hid inside a passing 1–50 Hz band (docs/reduction.md, "Verified band").
 std::vector<std::pair<double, double>> verificationBands() {
-    return {{1.0, 50.0}, {50.0, 100.0}, {100.0, 200.0}, {200.0, 300.0}};
+    return {{1.0, 5.0},    {5.0, 10.0},    {10.0, 20.0},   {20.0, 30.0},
+            {30.0, 50.0},  {50.0, 100.0},  {100.0, 200.0}, {200.0, 300.0}};
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace trackbed::track {
@@ -229,6 +230,60 @@ TEST(ModelReductionShifts, HarmonicResponseAtAShiftEqualsFullOrder) {
     Eigen::VectorXd wFull(full.rails[0].x.size());
     for (size_t i = 0; i < full.rails[0].x.size(); ++i) wFull[i] = u[full.rails[0].uz[i]];
     EXPECT_LT(relativeError(red.rails[0].uzRows * q, wFull), tolerance);
+}
+
+} // namespace
+} // namespace trackbed::track
+
+namespace trackbed::track {
+namespace {
+
+// First moment of the damped frequency response at a probe: u(ω) = (K + iωC − ω²M)⁻¹ F =
+// u0 − iω K⁻¹ C u0 + O(ω²) with u0 = K⁻¹ F; its σzz is row · K⁻¹ C u0. A Galerkin projection
+// matches this moment when the basis holds u0 and K⁻¹ C u0 (moment matching), which the
+// dashpots' directions (ReductionSettings::dashpotBlocks) supply for C_extra.
+double firstMomentFull(const FullModel& full, const Eigen::VectorXd& F, int probe) {
+    SparseCholesky chol;
+    chol.factorize(full.stiffness);
+    const Eigen::VectorXd u0 = chol.solve(F);
+    const SparseMatrix C = full.rayleighAlpha * full.mass + full.rayleighBeta * full.stiffness +
+                           full.extraDamping;
+    const Eigen::VectorXd Cu0 = C * u0;
+    return (full.probeStressZZ.row(probe) * chol.solve(Cu0)).value();
+}
+
+// The same moment of the reduced model, every coordinate dynamic: row · Λ⁻¹ D Λ⁻¹ g.
+double firstMomentReduced(const ReducedModel& red, int rail, int node, int probe) {
+    const Eigen::VectorXd g = -red.rails[rail].uzRows.row(node).transpose(); // unit downward force
+    const Eigen::VectorXd invL = red.omegaSquared.cwiseInverse();
+    const Eigen::VectorXd x = red.damping * invL.cwiseProduct(g);
+    return red.probeStressZZRows.row(probe).dot(invL.cwiseProduct(x));
+}
+
+TEST(ModelReductionDashpots, FirstMomentOfTheDampedResponseMatchesFullOrder) {
+    const FullModel full = testing::makeSmallTrackModel();
+    ASSERT_GT(full.extraDamping.nonZeros(), 0);
+    const int rail = 0, node = static_cast<int>(full.rails[0].x.size() / 2), probe = 0;
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(full.dofCount);
+    F[full.rails[rail].uz[node]] = -1.0;
+    const double want = firstMomentFull(full, F, probe);
+    ReductionSettings s;
+    s.krylovBlocks = 1;
+    s.krylovBlockSize = 400;      // ≥ the 132 static vectors: the start block spans all of X0
+    s.deflationTolerance = 1e-10; // keep all but round-off-level directions
+    s.dynamicCutoffHz = 1e9;      // every coordinate dynamic: D acts on all of them
+    s.dashpotBlocks = 1;
+    const double with = firstMomentReduced(reduceModel(full, s), rail, node, probe);
+    s.dashpotBlocks = 0;
+    const double without = firstMomentReduced(reduceModel(full, s), rail, node, probe);
+    std::printf("first moment reduced/full: with the dashpots' directions %.10f, without %.6f\n",
+                with / want, without / want);
+    // Moment matching is exact in exact arithmetic; the solves and the Ritz pencil's
+    // conditioning (~1e7 here, above) leave ~1e-9: 1e-7 bounds it.
+    EXPECT_NEAR(with / want, 1.0, 1e-7) << "with the dashpots' directions";
+    // Without them the moment is not matched: the measured gap is printed; 1e-3 is far above
+    // round-off and far below it.
+    EXPECT_GT(std::abs(without / want - 1.0), 1e-3) << "without: " << without / want;
 }
 
 } // namespace

@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <set>
+#include <sstream>
 #include <string>
 
 namespace trackbed::track {
@@ -37,16 +39,25 @@ TEST(ReducedVersusFullBroadbandDefaultTrack, WithinTenPercentInEveryResolvedBand
     ReductionSettings reduction;
     if (const char* blocks = std::getenv("TRACKBED_BROADBAND_BLOCKS"); blocks && *blocks)
         reduction.krylovBlocks = std::stoi(blocks);
+    // TRACKBED_BROADBAND_DASHPOTS=N: the first N blocks with the dashpots' directions
+    // (ReductionSettings::dashpotBlocks).
+    if (const char* d = std::getenv("TRACKBED_BROADBAND_DASHPOTS"); d && *d)
+        reduction.dashpotBlocks = std::stoi(d);
+    // TRACKBED_BROADBAND_SHIFTS=f1,f2,…: Krylov sequences at these shifts (Hz).
+    if (const char* sh = std::getenv("TRACKBED_BROADBAND_SHIFTS"); sh && *sh) {
+        std::stringstream list(sh);
+        for (std::string f; std::getline(list, f, ',');) reduction.shiftFrequenciesHz.push_back(std::stod(f));
+    }
     const ReducedModel red = reduceModel(full, reduction);
     const std::vector<double> bands = resolvedBands(track, full.probes);
     testing::BroadbandLoadSettings settings;
     settings.duration = 1.0; // 1 Hz bins: the resolved bands at depth are a few Hz wide
     const auto results = testing::compareUnderBroadbandForces(full, {&red}, bands, settings).front();
     testing::printBandResults(results);
-    int compared = 0;
+    std::set<int> compared;
     for (const auto& b : results) {
         if (!b.resolved) continue;
-        ++compared;
+        compared.insert(b.probe);
         // docs/reference/acceptance-bounds.md §3.2: 10 %. A band narrower than kMinimumBins
         // is no PSD estimate, but both models answer the same force record, so the ratio still
         // compares the two responses in that band; it is held to the same bound.
@@ -55,7 +66,7 @@ TEST(ReducedVersusFullBroadbandDefaultTrack, WithinTenPercentInEveryResolvedBand
         EXPECT_NEAR(b.reducedSzz / b.fullSzz, 1.0, 0.10)
             << b.label << " " << b.depth << " m, " << b.lowHz << "-" << b.highHz << " Hz, szz";
     }
-    EXPECT_EQ(compared, static_cast<int>(probes.size())) << "one resolved band per probe";
+    EXPECT_EQ(compared.size(), probes.size()) << "a resolved band at every probe";
 }
 
 } // namespace
