@@ -536,18 +536,14 @@ void fillQuasiStatic(const StaticBlock& s, const Eigen::MatrixXd& U, const Eigen
     red.quasiStaticRailFlexibility =
         symmetric(s.railFlexibility - Ud * invLambdaD.asDiagonal() * Ud.transpose());
     if (!red.probes.empty()) {
-        red.quasiStaticProbeStressZZ =
-            s.probeStaticStress -
-            red.probeStressZZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
-        red.quasiStaticProbeDisplacementZ =
-            s.probeStaticUz -
-            red.probeDisplacementZRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
-        red.quasiStaticProbeStress =
-            s.probeStaticTensor -
-            red.probeStressRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
-        red.quasiStaticProbeStrain =
-            s.probeStaticStrain -
-            red.probeStrainRows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose();
+        // exact static response − the dynamic coordinates' share of it, for one recovery
+        const auto quasiStatic = [&](const Eigen::MatrixXd& exact, const Eigen::MatrixXd& rows) {
+            return Eigen::MatrixXd(exact - rows.leftCols(nd) * invLambdaD.asDiagonal() * Ud.transpose());
+        };
+        red.quasiStaticProbeStressZZ = quasiStatic(s.probeStaticStress, red.probeStressZZRows);
+        red.quasiStaticProbeDisplacementZ = quasiStatic(s.probeStaticUz, red.probeDisplacementZRows);
+        red.quasiStaticProbeStress = quasiStatic(s.probeStaticTensor, red.probeStressRows);
+        red.quasiStaticProbeStrain = quasiStatic(s.probeStaticStrain, red.probeStrainRows);
     } else {
         const Eigen::Index m0 = s.Q0.cols();
         red.quasiStaticProbeStressZZ.resize(0, m0);

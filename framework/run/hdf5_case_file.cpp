@@ -37,25 +37,24 @@ hid_t checkId(hid_t id, const std::string& path, const std::string& what) {
     return id;
 }
 
-/// A one-dimensional attribute of `values`.
-void writeDoubles(hid_t owner, const std::string& name, const std::vector<double>& values, const std::string& path) {
-    const hsize_t n = values.size();
+/// A one-dimensional attribute of `n` values at `data`: stored as `fileType`, given in memory
+/// as `memoryType`.
+void writeArrayAttribute(hid_t owner, const std::string& name, hid_t fileType, hid_t memoryType,
+                         const void* data, hsize_t n, const std::string& path) {
     const hid_t space = checkId(H5Screate_simple(1, &n, nullptr), path, "attribute space " + name);
-    const hid_t attr = H5Acreate2(owner, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t written = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, values.data());
+    const hid_t attr = H5Acreate2(owner, name.c_str(), fileType, space, H5P_DEFAULT, H5P_DEFAULT);
+    const herr_t written = attr < 0 ? -1 : H5Awrite(attr, memoryType, data);
     if (attr >= 0) H5Aclose(attr);
     H5Sclose(space);
     check(written, path, "attribute " + name);
 }
 
+void writeDoubles(hid_t owner, const std::string& name, const std::vector<double>& values, const std::string& path) {
+    writeArrayAttribute(owner, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(), path);
+}
+
 void writeLongs(hid_t owner, const std::string& name, const std::vector<long>& values, const std::string& path) {
-    const hsize_t n = values.size();
-    const hid_t space = checkId(H5Screate_simple(1, &n, nullptr), path, "attribute space " + name);
-    const hid_t attr = H5Acreate2(owner, name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t written = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_LONG, values.data());
-    if (attr >= 0) H5Aclose(attr);
-    H5Sclose(space);
-    check(written, path, "attribute " + name);
+    writeArrayAttribute(owner, name, H5T_STD_I64LE, H5T_NATIVE_LONG, values.data(), values.size(), path);
 }
 
 /// Variable-length UTF-8 strings: h5py reads them as str (a scalar) or an array of str.
