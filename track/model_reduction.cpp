@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -364,11 +365,15 @@ Eigen::MatrixXd deflatedBlock(const SparseMatrix& M, const Eigen::MatrixXd& Q0,
     return R;
 }
 
+// Called before each Krylov block with the number of blocks done so far (all shifts).
+using KrylovProgress = std::function<void(int blocksDone)>;
+
 // One Krylov sequence at shift σ = (2π fHz)²: X ← (K − σM)⁻¹ M X from Q0 V0, appended to Z.
 void appendKrylovSequence(const FullModel& full, const SparseCholesky& kFactor, double fHz,
                           const Eigen::MatrixXd& Q0, const Eigen::MatrixXd& V0,
                           const ReductionSettings& settings, std::vector<Eigen::MatrixXd>& Z,
-                          ReductionStatistics& stats) {
+                          ReductionStatistics& stats, const KrylovProgress& onBlock,
+                          int& blocksDone) {
     if (!(fHz >= 0.0) || !std::isfinite(fHz))
         throw NumericalError("reduceModel: shift frequency " + formatValue(fHz) +
                              " Hz; expected a finite value ≥ 0");
@@ -385,7 +390,8 @@ void appendKrylovSequence(const FullModel& full, const SparseCholesky& kFactor, 
     // start points into Z (reserved by the caller: no reallocation while a block reads it).
     const Eigen::MatrixXd* start = nullptr;
     const bool dashpots = full.extraDamping.nonZeros() > 0;
-    for (int block = 0; block < settings.krylovBlocks; ++block) {
+    for (int block = 0; block < settings.krylovBlocks; ++block, ++blocksDone) {
+        onBlock(blocksDone);
         const bool withDashpots = dashpots && block < settings.dashpotBlocks;
         const Eigen::Index maxKeep = settings.krylovBlockSize * (withDashpots ? 2 : 1);
         Eigen::MatrixXd R = blockRightHandSides(full, Q0, V0, start, withDashpots);
@@ -408,7 +414,7 @@ void appendKrylovSequence(const FullModel& full, const SparseCholesky& kFactor, 
 std::vector<Eigen::MatrixXd> krylovBlocks(const FullModel& full, const SparseCholesky& kFactor,
                                           const StaticBlock& s, const std::vector<double>& shifts,
                                           const ReductionSettings& settings,
-                                          ReductionStatistics& stats) {
+                                          ReductionStatistics& stats, const KrylovProgress& onBlock) {
     std::vector<Eigen::MatrixXd> Z;
     if (settings.krylovBlocks <= 0 || settings.krylovBlockSize <= 0) return Z;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz0(s.K00);
@@ -417,7 +423,12 @@ std::vector<Eigen::MatrixXd> krylovBlocks(const FullModel& full, const SparseCho
     const Eigen::Index b0 = std::min<Eigen::Index>(settings.krylovBlockSize, s.Q0.cols());
     const Eigen::MatrixXd V0 = ritz0.eigenvectors().leftCols(b0);
     Z.reserve(static_cast<size_t>(settings.krylovBlocks) * shifts.size());
-    for (double fHz : shifts) appendKrylovSequence(full, kFactor, fHz, s.Q0, V0, settings, Z, stats);
+    int blocksDone = 0;
+    for (size_t j = 0; j < shifts.size(); ++j) {
+        appendKrylovSequence(full, kFactor, shifts[j], s.Q0, V0, settings, Z, stats, onBlock, blocksDone);
+        // A sequence ended early by deflation: count its remaining blocks as done.
+        blocksDone = settings.krylovBlocks * static_cast<int>(j + 1);
+    }
     return Z;
 }
 
@@ -595,7 +606,11 @@ std::string ReductionSettings::describe() const {
 }
 
 ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings,
-                         ReductionStatistics* statistics) {
+                         ReductionStatistics* statistics, const ReductionProgress& progress) {
+    const ReductionStageWeights w;
+    const auto report = [&](const std::string& stage, double fraction) {
+        if (progress) progress(stage, std::min(1.0, fraction));
+    };
     const auto tStart = Clock::now();
     ReductionStatistics stats;
     const Eigen::Index n = full.dofCount;
@@ -604,12 +619,14 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
                              " and M " + std::to_string(full.mass.rows()) + " rows, dofCount " +
                              std::to_string(n));
     // 1. Static block.
+    report("factorising K", 0.0);
     auto t0 = Clock::now();
     SparseCholesky kFactor;
     kFactor.factorize(full.stiffness);
     stats.factorSeconds = secondsSince(t0);
     stats.factorBytes = kFactor.factorBytes();
     t0 = Clock::now();
+    report("static solves", w.factor);
     const StaticBlock s = staticBlock(full, kFactor, stats);
     stats.staticSolveSeconds = secondsSince(t0);
 
@@ -617,11 +634,18 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     t0 = Clock::now();
     std::vector<double> shifts = settings.shiftFrequenciesHz;
     if (shifts.empty()) shifts.push_back(0.0);
-    const std::vector<Eigen::MatrixXd> Z = krylovBlocks(full, kFactor, s, shifts, settings, stats);
+    const int blocks = std::max(1, settings.krylovBlocks) * static_cast<int>(shifts.size());
+    const double krylov0 = w.factor + w.staticSolves;
+    const KrylovProgress onBlock = [&](int done) {
+        report("Krylov block " + std::to_string(std::min(done + 1, blocks)) + " of " + std::to_string(blocks),
+               krylov0 + w.krylov * double(done) / blocks);
+    };
+    const std::vector<Eigen::MatrixXd> Z = krylovBlocks(full, kFactor, s, shifts, settings, stats, onBlock);
     stats.krylovSeconds = secondsSince(t0);
     kFactor = SparseCholesky(); // no more solves: release the factor before Rayleigh–Ritz
 
     // 3. Rayleigh–Ritz on [Q0 | Z].
+    report("Rayleigh-Ritz", krylov0 + w.krylov);
     t0 = Clock::now();
     const RitzBasis basis(s.Q0, Z);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(projectedStiffness(full, s, basis));
@@ -644,6 +668,7 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
     stats.rayleighRitzSeconds = secondsSince(t0);
     stats.totalSeconds = secondsSince(tStart);
     if (statistics) *statistics = stats;
+    report("done", 1.0);
     return red;
 }
 

@@ -22,6 +22,7 @@
 #include "track/reduced_model.h"
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,10 +88,24 @@ struct ReductionStatistics {
     std::size_t factorBytes = 0;
 };
 
+/// How a build goes: the stage ("factorising K", "static solves", "Krylov block 3 of 7",
+/// "Rayleigh-Ritz") and the estimated fraction of the whole build done, 0 … 1, non-decreasing,
+/// 1 at the end. The fraction weighs the stages by their measured shares of a default-track
+/// build (reductionStageWeights), so an ETA from it is an estimate.
+using ReductionProgress = std::function<void(const std::string& stage, double fraction)>;
+
+/// The stages' shares of a build: factor, static solves, Krylov blocks, Rayleigh–Ritz. From
+/// the 81 m default-track build of docs/reduction.md ("Memory of the build": 9.3, 58.6, 1 207,
+/// 107.5 s), rounded; they sum to 1.
+struct ReductionStageWeights {
+    double factor = 0.01, staticSolves = 0.05, krylov = 0.84, rayleighRitz = 0.10;
+};
+
 /// Builds the reduced model; its hash is reducedModelDefinition(full.definition, settings).key
 /// (model_definition.h). Throws NumericalError if K is not positive definite or the
-/// basis is numerically dependent beyond repair.
+/// basis is numerically dependent beyond repair. `progress` (may be empty) hears each stage.
 ReducedModel reduceModel(const FullModel& full, const ReductionSettings& settings = {},
-                         ReductionStatistics* statistics = nullptr);
+                         ReductionStatistics* statistics = nullptr,
+                         const ReductionProgress& progress = {});
 
 } // namespace trackbed::track

@@ -24,6 +24,7 @@
 #include <SimTKsimbody.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,9 @@ struct CouplingSetup {
     double speed = 0.0;                 ///< m/s
     /// Use only the diagonal of the track damping (faster; see the coupling's docs).
     bool modalDamping = false;
+    /// Where prepare() reports a long build of its model: the stage, and the estimated
+    /// fraction of the build done (0 … 1, non-decreasing). Empty: report nothing.
+    std::function<void(const std::string& stage, double fraction)> progress;
 };
 
 /// The result of prepare(): known before the train is placed.

@@ -22,7 +22,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -124,6 +126,29 @@ std::string modelKey(const CaseSpec& c) {
 /// modelKey → the model's hash ("" if it could not be prepared).
 using ModelHashes = std::map<std::string, std::string>;
 
+/// Prints a model build's stages as they start, and its fraction and ETA at most every 10 s
+/// (the ETA extrapolates the time so far by the coupling's estimated fraction).
+std::function<void(const std::string&, double)> buildProgressPrinter() {
+    struct State {
+        std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last;
+        std::string stage;
+    };
+    auto st = std::make_shared<State>();
+    return [st](const std::string& stage, double fraction) {
+        const auto now = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(now - st->start).count();
+        if (stage == st->stage && std::chrono::duration<double>(now - st->last).count() < 10.0) return;
+        st->stage = stage;
+        st->last = now;
+        if (fraction > 0.02 && fraction < 1.0)
+            std::fprintf(stderr, "track model: %s, %.0f %% (%.0f s, ETA %.0f s)\n", stage.c_str(),
+                         100.0 * fraction, elapsed, elapsed * (1.0 - fraction) / fraction);
+        else
+            std::fprintf(stderr, "track model: %s, %.0f %% (%.0f s)\n", stage.c_str(), 100.0 * fraction,
+                         elapsed);
+    };
+}
+
 /// Builds (or loads) each distinct track model once, serially, so parallel cases only read
 /// the cache. Every case's model is prepared, finished or not: its hash is one of the inputs
 /// that tell whether a finished case can be reused.
@@ -140,9 +165,11 @@ ModelHashes prepareTrackModels(const std::vector<CaseSpec>& cases, const RunSett
             setup.cacheDir = run.cacheDir;
             setup.models = run.models;
             setup.probes = c.probes;
-            if (!quiet)
+            if (!quiet) {
                 std::fprintf(stderr, "preparing track model for %s (%s)\n", c.trackFile.c_str(),
                              c.coupling.c_str());
+                setup.progress = buildProgressPrinter();
+            }
             auto coupling = registry.makeTrackCoupling(c.coupling);
             modelHash[key] = coupling->prepare(setup).modelHash;
             const std::string origin = coupling->summary().origin;

@@ -33,7 +33,8 @@ std::shared_ptr<const track::ReducedModel> loadOrBuild(const track::TrackDescrip
                                                        const track::ReductionSettings& settings,
                                                        const std::string& hash,
                                                        const std::string& cacheDir,
-                                                       ReducedModelOrigin* origin) {
+                                                       ReducedModelOrigin* origin,
+                                                       const track::ReductionProgress& progress) {
     std::string path;
     track::CacheMiss miss = track::CacheMiss::missing;
     if (!cacheDir.empty()) {
@@ -44,8 +45,9 @@ std::shared_ptr<const track::ReducedModel> loadOrBuild(const track::TrackDescrip
         }
     }
     const auto start = std::chrono::steady_clock::now();
+    if (progress) progress("assembling the FE model", 0.0);
     const track::FullModel full = track::buildFullModel(desc, points);
-    auto model = std::make_shared<const track::ReducedModel>(track::reduceModel(full, settings));
+    auto model = std::make_shared<const track::ReducedModel>(track::reduceModel(full, settings, nullptr, progress));
     if (!cacheDir.empty()) {
         std::filesystem::create_directories(cacheDir);
         track::saveReducedModel(*model, path);
@@ -63,19 +65,19 @@ std::shared_ptr<const track::ReducedModel> loadOrBuild(const track::TrackDescrip
 
 std::shared_ptr<const track::ReducedModel> loadOrBuildReducedModel(
     const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir,
-    ModelStore* store, ReducedModelOrigin* origin) {
+    ModelStore* store, ReducedModelOrigin* origin, const track::ReductionProgress& progress) {
     const track::TrackDescription desc = track::readTrackDescription(trackFile);
     const std::vector<track::ProbePoint> points = placeProbes(desc, probes);
     const track::ReductionSettings settings = couplingReductionSettings();
     const std::string hash = track::reducedModelDefinition(desc, points, settings).key;
 
-    if (store == nullptr) return loadOrBuild(desc, points, settings, hash, cacheDir, origin);
+    if (store == nullptr) return loadOrBuild(desc, points, settings, hash, cacheDir, origin, progress);
     // Parallel cases on one track share one model; the first to ask loads or builds it.
     bool made = false;
     auto model = std::static_pointer_cast<const track::ReducedModel>(
         store->getOrMake("track_subgrade/reduced/" + hash, [&]() -> std::shared_ptr<const void> {
             made = true;
-            return loadOrBuild(desc, points, settings, hash, cacheDir, origin);
+            return loadOrBuild(desc, points, settings, hash, cacheDir, origin, progress);
         }));
     if (!made && origin) *origin = {"", "already loaded"};
     return model;

@@ -34,6 +34,7 @@ struct ReducedModelOrigin {
 /// `store` (host-owned, may be null) shares the model between the cases of the process.
 std::shared_ptr<const track::ReducedModel> loadOrBuildReducedModel(
     const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir,
-    ModelStore* store, ReducedModelOrigin* origin = nullptr);
+    ModelStore* store, ReducedModelOrigin* origin = nullptr,
+    const track::ReductionProgress& progress = {});
 
 } // namespace trackbed::track_subgrade

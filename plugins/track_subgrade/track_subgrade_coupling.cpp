@@ -66,7 +66,7 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     railLateralPosition_ = desc.rail.lateralPosition;
     ReducedModelOrigin origin;
     std::shared_ptr<const track::ReducedModel> reduced = loadOrBuildReducedModel(
-        setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin);
+        setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin, setup.progress);
     origin_ = origin.how;
     CoupledTrack ct = prepareCoupledTrack(reduced, desc.fastener.spacing, setup.modalDamping,
                                           setup.models, handover.bays);

@@ -297,3 +297,30 @@ TEST(ModelReductionDashpots, FirstMomentOfTheDampedResponseMatchesFullOrder) {
 
 } // namespace
 } // namespace trackbed::track
+
+namespace trackbed::track {
+namespace {
+
+// The build reports its stages in order with a non-decreasing fraction that ends at 1, and
+// one Krylov stage per block.
+TEST(ModelReductionProgress, StagesInOrderFractionsRiseToOne) {
+    const FullModel full = testing::makeSmallTrackModel();
+    ReductionSettings s;
+    s.krylovBlocks = 3;
+    std::vector<std::pair<std::string, double>> calls;
+    reduceModel(full, s, nullptr, [&](const std::string& stage, double f) { calls.emplace_back(stage, f); });
+    ASSERT_GE(calls.size(), 6u);
+    EXPECT_EQ(calls.front().first, "factorising K");
+    EXPECT_EQ(calls.front().second, 0.0);
+    EXPECT_EQ(calls.back().first, "done");
+    EXPECT_EQ(calls.back().second, 1.0);
+    for (size_t i = 1; i < calls.size(); ++i) EXPECT_GE(calls[i].second, calls[i - 1].second) << calls[i].first;
+    std::vector<std::string> stages;
+    for (const auto& c : calls) stages.push_back(c.first);
+    const std::vector<std::string> want{"factorising K", "static solves", "Krylov block 1 of 3",
+                                        "Krylov block 2 of 3", "Krylov block 3 of 3", "Rayleigh-Ritz", "done"};
+    EXPECT_EQ(stages, want);
+}
+
+} // namespace
+} // namespace trackbed::track
