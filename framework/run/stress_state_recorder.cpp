@@ -42,11 +42,7 @@ void StressStateRecorder::record(double time, const CouplingSample& sample) {
     }
 }
 
-std::vector<RainflowCycle> StressStateRecorder::rainflow(size_t probe) const {
-    return rainflowCount(sigmaZZ_.at(probe));
-}
-
-void StressStateRecorder::finish(std::vector<ProbeResult>& probes) const {
+void StressStateRecorder::finish(std::vector<ProbeResult>& probes) {
     if (empty()) return;
     if (probes.size() != extremes_.size())
         throw std::logic_error("StressStateRecorder: probe count differs from the summary's");
@@ -59,7 +55,8 @@ void StressStateRecorder::finish(std::vector<ProbeResult>& probes) const {
         r.maxOctahedralShear = x.octahedral;
         r.maxStrainZZ = x.strainZZ;
         r.maxShearStrain = x.shearStrain;
-        const std::vector<RainflowCycle> cycles = rainflow(p);
+        cycles_.push_back(rainflowCount(sigmaZZ_[p]));
+        const std::vector<RainflowCycle>& cycles = cycles_.back();
         double largest = 0.0;
         for (const auto& c : cycles) largest = std::max(largest, c.range);
         double counted = 0.0;

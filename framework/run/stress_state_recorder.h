@@ -18,10 +18,11 @@ namespace trackbed {
 class StressStateRecorder {
 public:
     void record(double time, const CouplingSample& sample);
-    /// Writes the maxima and rainflow summaries into `probes` (same order as the samples').
-    void finish(std::vector<ProbeResult>& probes) const;
-    /// The rainflow cycles of probe p's σzz history (Pa).
-    std::vector<RainflowCycle> rainflow(size_t probe) const;
+    /// Counts each probe's σzz history by rainflow and writes the maxima and rainflow
+    /// summaries into `probes` (same order as the samples').
+    void finish(std::vector<ProbeResult>& probes);
+    /// The rainflow cycles of probe p's σzz history (Pa), after finish().
+    const std::vector<RainflowCycle>& rainflow(size_t probe) const { return cycles_.at(probe); }
     bool empty() const { return sigmaZZ_.empty(); }
 
 private:
@@ -31,6 +32,7 @@ private:
     };
     std::vector<Extremes> extremes_;
     std::vector<std::vector<double>> sigmaZZ_; ///< per probe, the tensor's σzz at each sample
+    std::vector<std::vector<RainflowCycle>> cycles_; ///< per probe, set by finish()
 };
 
 /// Ranges of cycles smaller than this fraction of a probe's largest range are left out of
