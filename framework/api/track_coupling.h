@@ -11,7 +11,8 @@
 // Optional capabilities (each nullptr when the coupling does not have it), so that the core
 // interface stays small: quasiStatic() (static probe response to moving loads),
 // secondOrderStates() (its Z as position/velocity pairs for the velocity Verlet integrator),
-// linearBlockBounds() (for the integrators' stability check).
+// linearBlockBounds() (for the integrators' stability check), batchedProbeTensors() (the probe
+// tensors of many output samples in one product).
 //
 // Frames: track frame = Simbody Ground (x along the track in the running direction, y left,
 // z up, z = 0 the undeflected rail top); SI units.
@@ -138,6 +139,19 @@ public:
     virtual std::vector<SecondOrderZBlock> secondOrderZ(const SimTK::State& state) const = 0;
 };
 
+/// Capability: the probe tensors (CouplingSample::probeStress, probeStrain) of a block of
+/// output samples at once. They are the costliest part of a sample: a product over all the
+/// model's coordinates per sample, which a block of samples does as one matrix product.
+class BatchedProbeTensors {
+public:
+    virtual ~BatchedProbeTensors() = default;
+    /// While on, sample() leaves probeStress and probeStrain empty and keeps what they need.
+    virtual void deferProbeTensors(bool on) const = 0;
+    /// Fills probeStress and probeStrain of `samples`: the samples sample() took since the
+    /// previous call (or since deferral began), oldest first, exactly that many.
+    virtual void completeProbeTensors(std::vector<CouplingSample>& samples) const = 0;
+};
+
 class TrackCoupling {
 public:
     virtual ~TrackCoupling() = default;
@@ -160,6 +174,7 @@ public:
 
     virtual const QuasiStaticResponse* quasiStatic() const { return nullptr; }
     virtual const SecondOrderStates* secondOrderStates() const { return nullptr; }
+    virtual const BatchedProbeTensors* batchedProbeTensors() const { return nullptr; }
     /// Bounds of the coupling's linear block for the stability check (after prepare);
     /// zeros when not known.
     virtual LinearBlockBounds linearBlockBounds() const { return {}; }

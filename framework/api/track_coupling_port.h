@@ -5,7 +5,7 @@
 // plugin side; the host's proxy (framework/plugin/track_coupling_proxy.h) implements
 // TrackCoupling, and the capabilities, on top of the port and throws the host's own exceptions.
 //
-// The capabilities (quasiStatic(), secondOrderStates()) are objects of the plugin: the port asks
+// The capabilities (quasiStatic(), secondOrderStates(), batchedProbeTensors()) are objects of the plugin: the port asks
 // whether the coupling has one and calls it itself, so the host never calls them directly.
 //
 // Not through a port: Simbody calls the force elements that build() adds, and the plugin calls
@@ -50,6 +50,11 @@ public:
     /// Its secondOrderZ(); a failure when the coupling does not have it.
     virtual BoundaryStatus secondOrderZ(const SimTK::State& state,
                                         std::vector<SecondOrderZBlock>& out) const noexcept = 0;
+    /// Whether the coupling has the BatchedProbeTensors capability now.
+    virtual BoundaryStatus hasBatchedProbeTensors(bool& out) const noexcept = 0;
+    /// Its deferProbeTensors() and completeProbeTensors(); failures without it.
+    virtual BoundaryStatus deferProbeTensors(bool on) const noexcept = 0;
+    virtual BoundaryStatus completeProbeTensors(std::vector<CouplingSample>& samples) const noexcept = 0;
 };
 
 /// The plugin side of a TrackCouplingPort: calls the plugin's TrackCoupling, catches on the
@@ -101,6 +106,19 @@ public:
                                 std::vector<SecondOrderZBlock>& out) const noexcept override {
         return callGuarded([&] {
             out = required(coupling_->secondOrderStates(), "SecondOrderStates").secondOrderZ(state);
+        });
+    }
+    BoundaryStatus hasBatchedProbeTensors(bool& out) const noexcept override {
+        return callGuarded([&] { out = coupling_->batchedProbeTensors() != nullptr; });
+    }
+    BoundaryStatus deferProbeTensors(bool on) const noexcept override {
+        return callGuarded([&] {
+            required(coupling_->batchedProbeTensors(), "BatchedProbeTensors").deferProbeTensors(on);
+        });
+    }
+    BoundaryStatus completeProbeTensors(std::vector<CouplingSample>& samples) const noexcept override {
+        return callGuarded([&] {
+            required(coupling_->batchedProbeTensors(), "BatchedProbeTensors").completeProbeTensors(samples);
         });
     }
 

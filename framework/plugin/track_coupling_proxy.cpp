@@ -64,6 +64,12 @@ const SecondOrderStates* TrackCouplingProxy::secondOrderStates() const {
     return has ? &secondOrder_ : nullptr;
 }
 
+const BatchedProbeTensors* TrackCouplingProxy::batchedProbeTensors() const {
+    bool has = false;
+    expectOk(port_->hasBatchedProbeTensors(has), "batchedProbeTensors");
+    return has ? &batchedTensors_ : nullptr;
+}
+
 LinearBlockBounds TrackCouplingProxy::linearBlockBounds() const {
     LinearBlockBounds out;
     expectOk(port_->linearBlockBounds(out), "linearBlockBounds");
@@ -84,6 +90,16 @@ TrackCouplingProxy::SecondOrderProxy::secondOrderZ(const SimTK::State& state) co
     std::vector<SecondOrderZBlock> out;
     owner_.expectOk(owner_.port_->secondOrderZ(state, out), "secondOrderStates()->secondOrderZ");
     return out;
+}
+
+void TrackCouplingProxy::BatchedTensorsProxy::deferProbeTensors(bool on) const {
+    owner_.expectOk(owner_.port_->deferProbeTensors(on), "batchedProbeTensors()->deferProbeTensors");
+}
+
+void TrackCouplingProxy::BatchedTensorsProxy::completeProbeTensors(
+    std::vector<CouplingSample>& samples) const {
+    owner_.expectOk(owner_.port_->completeProbeTensors(samples),
+                    "batchedProbeTensors()->completeProbeTensors");
 }
 
 } // namespace trackbed

@@ -34,6 +34,7 @@ public:
     /// This proxy's own capability objects, when the plugin's coupling has them.
     const QuasiStaticResponse* quasiStatic() const override;
     const SecondOrderStates* secondOrderStates() const override;
+    const BatchedProbeTensors* batchedProbeTensors() const override;
     LinearBlockBounds linearBlockBounds() const override;
 
 private:
@@ -56,12 +57,23 @@ private:
         const TrackCouplingProxy& owner_;
     };
 
+    class BatchedTensorsProxy final : public BatchedProbeTensors {
+    public:
+        explicit BatchedTensorsProxy(const TrackCouplingProxy& owner) : owner_(owner) {}
+        void deferProbeTensors(bool on) const override;
+        void completeProbeTensors(std::vector<CouplingSample>& samples) const override;
+
+    private:
+        const TrackCouplingProxy& owner_;
+    };
+
     void expectOk(const BoundaryStatus& status, const char* method) const;
 
     std::unique_ptr<TrackCouplingPort> port_;
     std::string origin_;
     QuasiStaticProxy quasiStatic_{*this};
     SecondOrderProxy secondOrder_{*this};
+    BatchedTensorsProxy batchedTensors_{*this};
 };
 
 } // namespace trackbed

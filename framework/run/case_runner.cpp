@@ -7,6 +7,7 @@
 #include "framework/run/process_model_store.h"
 #include "framework/run/safety_ride_recorder.h"
 #include "framework/run/safety_standards.h"
+#include "framework/run/single_blas_thread.h"
 #include "framework/run/stress_state_recorder.h"
 
 #include "common/fnv1a.h"
@@ -44,6 +45,9 @@ constexpr double kmhToMs = 1.0 / 3.6;
 /// Integrator step when the case does not set one (s): docs/coupling.md, "Time step and
 /// integrator".
 constexpr double kDefaultTimeStep = 2.5e-4;
+/// Output samples per block of probe tensors (BatchedProbeTensors): a dense matrix product
+/// over 64 columns runs near its full speed, and only 64 samples' tensors wait in memory.
+constexpr size_t kTensorBlock = 64;
 
 // Low-pass cut-offs whose acceleration maxima are reported beside the unfiltered ones:
 // 100 Hz, the band in which the reduced model was checked under smooth moving loads
@@ -298,6 +302,7 @@ std::unique_ptr<FixedStepIntegrator> chooseIntegrator(const CaseSpec& spec, SimT
 RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicles::Consist& consist,
                      const TrainPlacement& place, CaseOutput& output, TableSink& histories,
                      std::vector<ProbeResult>& maxima, const ProgressCallback& progress) {
+    const SingleBlasThread blasOnThisThread; // parallel cases, serial BLAS: single_blas_thread.h
     const double speed = spec.speedKmh * kmhToMs;
     if (!(speed > 0)) {
         throw InputError(InputLocation{"case " + spec.id, 0, "speed_kmh"}, formatValue(spec.speedKmh),
@@ -329,6 +334,17 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
     std::unique_ptr<TableSink> wheelLoads = output.openTable(wheelLoadLayout(train.wheelsets.size()));
     SafetyRideRecorder safetyRide(train, spec, place.zoneStart, place.zoneEnd);
     StressStateRecorder stressState;
+    // The probe tensors come in blocks where the coupling offers them so (one matrix product
+    // per block); the stress-state record takes them in time order either way.
+    const BatchedProbeTensors* batched = coupling.batchedProbeTensors();
+    std::vector<CouplingSample> waiting; // time and tensors only
+    auto recordWaiting = [&] {
+        if (waiting.empty()) return;
+        batched->completeProbeTensors(waiting);
+        for (const CouplingSample& w : waiting) stressState.record(w.time, w);
+        waiting.clear();
+    };
+    if (batched != nullptr) batched->deferProbeTensors(true);
     const long samples = static_cast<long>(std::ceil(duration / outDt));
     CouplingSample sample;
     Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(maxima.size()));
@@ -344,7 +360,12 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         updateMaxima(maxima, sample.probeSigmaZZ, sample.probeAz, sample.probeUz, t);
         for (size_t p = 0; p < maxima.size(); ++p) azHistory(k - 1, static_cast<Eigen::Index>(p)) = sample.probeAz[p];
         safetyRide.record(t, s, sample);
-        stressState.record(t, sample);
+        if (batched != nullptr) {
+            waiting.emplace_back().time = t;
+            if (waiting.size() == kTensorBlock) recordWaiting();
+        } else {
+            stressState.record(t, sample);
+        }
         rec.probeSeconds += secondsSince(tProbes);
         const auto tOutput = Clock::now();
         writeHistoryRow(histories, t, sample.probeSigmaZZ, sample.probeAz, sample.probeUz);
@@ -354,6 +375,10 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         rec.outputSeconds += secondsSince(tOutput);
         if (progress && k % 50 == 0) progress(double(k) / samples, t);
     }
+    const auto tLast = Clock::now();
+    recordWaiting();
+    if (batched != nullptr) batched->deferProbeTensors(false);
+    rec.probeSeconds += secondsSince(tLast);
     rec.simulated = duration;
     rec.steps = integ->getNumStepsTaken();
     rec.model = coupling.summary(); // before `system`, which owns the force element, goes

@@ -69,7 +69,7 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
         setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin, setup.progress);
     origin_ = origin.how;
     CoupledTrack ct = prepareCoupledTrack(reduced, desc.fastener.spacing, setup.modalDamping,
-                                          setup.models, handover.bays);
+                                          setup.models, handover.bays, setup.cacheDir);
     ct.sectionLoaded = loadSection_;
     track_ = std::make_shared<CoupledTrack>(std::move(ct));
     PreparedTrack out;
@@ -139,6 +139,8 @@ void TrackSubgradeCoupling::build(SimTK::MultibodySystem&, SimTK::GeneralForceSu
             wheels.push_back(w);
         }
     }
+    tensors_ = std::make_unique<ProbeTensorBatch>(*track_->reduced, track_->dynamicCount);
+    deferTensors_ = false;
     force_ = new TrackSubgradeForce(forces, track_, std::move(wheels), irregularity_,
                                     std::move(creep), train.speed);
     SimTK::Force::Custom(forces, force_); // the subsystem owns the implementation
@@ -183,20 +185,17 @@ void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& ou
         out.probeUz[p] = uz[p];
         out.probeAz[p] = az[p];
     }
-    out.probeStress.resize(6 * np);
-    out.probeStrain.resize(6 * np);
-    if (rm.probeStressRows.rows() == static_cast<Eigen::Index>(6 * np)) {
-        const Eigen::VectorXd s6 =
-            rm.probeStressRows.leftCols(nd) * e.qd + rm.quasiStaticProbeStress * e.railLoads;
-        const Eigen::VectorXd e6 =
-            rm.probeStrainRows.leftCols(nd) * e.qd + rm.quasiStaticProbeStrain * e.railLoads;
-        for (size_t i = 0; i < 6 * np; ++i) {
-            out.probeStress[i] = -s6[static_cast<Eigen::Index>(i)]; // compression positive
-            out.probeStrain[i] = -e6[static_cast<Eigen::Index>(i)];
+    // The tensors: now, or with the block they are deferred to (completeProbeTensors).
+    out.probeStress.clear();
+    out.probeStrain.clear();
+    if (tensors_->hasTensors()) {
+        tensors_->add(e.qd, e.railLoads);
+        if (!deferTensors_) {
+            std::vector<CouplingSample> one(1);
+            completeProbeTensors(one);
+            out.probeStress = std::move(one[0].probeStress);
+            out.probeStrain = std::move(one[0].probeStrain);
         }
-    } else {
-        out.probeStress.clear();
-        out.probeStrain.clear();
     }
     out.wheelLoads = e.load;
     std::vector<SimTK::Vec3> forces;
@@ -206,6 +205,36 @@ void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& ou
     for (size_t j = 0; j < forces.size(); ++j) {
         out.wheelLateralForces[j] = forces[j][1];
         out.wheelVerticalForces[j] = forces[j][2];
+    }
+}
+
+void TrackSubgradeCoupling::deferProbeTensors(bool on) const {
+    if (!tensors_) throw std::logic_error("TrackSubgradeCoupling::deferProbeTensors before build");
+    if (!on && tensors_->pending() > 0)
+        throw std::logic_error("TrackSubgradeCoupling::deferProbeTensors(false) with samples waiting");
+    deferTensors_ = on;
+}
+
+void TrackSubgradeCoupling::completeProbeTensors(std::vector<CouplingSample>& samples) const {
+    if (!tensors_) throw std::logic_error("TrackSubgradeCoupling::completeProbeTensors before build");
+    if (!tensors_->hasTensors()) {
+        for (CouplingSample& s : samples) s.probeStress.clear(), s.probeStrain.clear();
+        return;
+    }
+    if (static_cast<int>(samples.size()) != tensors_->pending())
+        throw std::logic_error("TrackSubgradeCoupling::completeProbeTensors: " +
+                               std::to_string(samples.size()) + " samples for " +
+                               std::to_string(tensors_->pending()) + " taken");
+    Eigen::MatrixXd stress, strain;
+    tensors_->complete(stress, strain);
+    for (size_t k = 0; k < samples.size(); ++k) {
+        const auto col = static_cast<Eigen::Index>(k);
+        samples[k].probeStress.resize(static_cast<size_t>(stress.rows()));
+        samples[k].probeStrain.resize(static_cast<size_t>(strain.rows()));
+        for (Eigen::Index i = 0; i < stress.rows(); ++i) {
+            samples[k].probeStress[static_cast<size_t>(i)] = -stress(i, col); // compression positive
+            samples[k].probeStrain[static_cast<size_t>(i)] = -strain(i, col);
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 #include "contact/contact_model_spec.h"
 #include "framework/api/track_coupling.h"
 #include "plugins/track_subgrade/coupled_track.h"
+#include "plugins/track_subgrade/probe_tensor_batch.h"
 #include "plugins/track_subgrade/track_subgrade_force.h"
 
 #include <memory>
@@ -16,7 +17,8 @@ namespace trackbed::track_subgrade {
 
 class TrackSubgradeCoupling : public TrackCoupling,
                               private QuasiStaticResponse,
-                              private SecondOrderStates {
+                              private SecondOrderStates,
+                              private BatchedProbeTensors {
 public:
     /// `loadSection` false: every wheel rides the equivalent track (CoupledTrack::sectionLoaded).
     explicit TrackSubgradeCoupling(bool loadSection = true) : loadSection_(loadSection) {}
@@ -29,6 +31,7 @@ public:
     CouplingSummary summary() const override;
     const QuasiStaticResponse* quasiStatic() const override { return this; }
     const SecondOrderStates* secondOrderStates() const override { return this; }
+    const BatchedProbeTensors* batchedProbeTensors() const override { return this; }
     /// The track block's bounds (after prepare) and the creep damping rate of the wheelsets
     /// at the case's speed and static loads (after build; creep_damping.h).
     LinearBlockBounds linearBlockBounds() const override {
@@ -41,6 +44,8 @@ private:
     void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
                              const std::vector<double>& load, std::vector<double>& sigmaZZ,
                              std::vector<double>& uz) const override;
+    void deferProbeTensors(bool on) const override;
+    void completeProbeTensors(std::vector<CouplingSample>& samples) const override;
 
     CouplingSetup setup_;
     bool loadSection_ = true;
@@ -59,6 +64,9 @@ private:
     mutable ContactEvaluation lastSample_;          ///< used when the force's own cannot be
     mutable const ContactEvaluation* current_ = nullptr; ///< the evaluation of the sampled state
     mutable double lastSampleTime_ = -1.0;
+    /// The probe tensors' rows and the samples waiting for them (made in build()).
+    mutable std::unique_ptr<ProbeTensorBatch> tensors_;
+    mutable bool deferTensors_ = false;
 };
 
 } // namespace trackbed::track_subgrade

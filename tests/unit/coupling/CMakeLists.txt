@@ -20,3 +20,7 @@ trackbed_add_gtest(test_coupling_winkler_beam_listed LABEL unit SOURCES test_win
   LIBRARIES trackbed_framework)
 target_compile_definitions(test_coupling_winkler_beam_listed PRIVATE TRACKBED_CLI="$<TARGET_FILE:trackbed>")
 add_dependencies(test_coupling_winkler_beam_listed trackbed winkler_beam track_subgrade)
+trackbed_add_gtest(test_coupling_probe_tensor_batch LABEL unit SOURCES test_probe_tensor_batch.cpp
+  LIBRARIES trackbed_track_subgrade_core)
+trackbed_add_gtest(test_coupling_equivalent_track_cache LABEL unit SOURCES test_equivalent_track_cache.cpp
+  LIBRARIES trackbed_track_subgrade_core)
