@@ -41,7 +41,7 @@ double largestEigenvalue(const Eigen::MatrixXd& D) {
 
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
                                  double fastenerSpacing, bool modalDamping, ModelStore* store,
-                                 int handoverBays) {
+                                 int handoverBays, const std::string& cacheDir) {
     CoupledTrack ct;
     ct.reduced = reduced;
     const track::ReducedModel& rm = *reduced;
@@ -84,7 +84,7 @@ CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> redu
     // The equivalent track's oscillators stay inside the section's bounds, so these are the
     // bounds of everything integrated; the max() below only guards that.
     ct.equivalent =
-        equivalentTrackOfSection(rm, fastenerSpacing, ct.modalDamping, ct.maxFrequency, dampingRate, store);
+        equivalentTrackOfSection(rm, fastenerSpacing, ct.modalDamping, ct.maxFrequency, dampingRate, store, cacheDir);
     ct.maxFrequency = std::max(ct.maxFrequency, ct.equivalent.maxFrequency());
     ct.maxDampingRate = std::max(dampingRate, ct.equivalent.maxDampingRate());
     return ct;

@@ -69,10 +69,11 @@ struct CoupledTrack {
 /// fastener dampers and boundary dashpots); cost per evaluation then falls from O(nd²) to
 /// O(nd). Its effect on the probe maxima is measured in tests/validation/coupled. The
 /// equivalent track is fitted to the section with the same damping, and kept in `store` (the
-/// host's; null: fitted here).
+/// host's; null: fitted here) and in `cacheDir` (on disk, equivalent_track_cache.h; empty: not).
 CoupledTrack prepareCoupledTrack(std::shared_ptr<const track::ReducedModel> reduced,
                                  double fastenerSpacing, bool modalDamping,
-                                 ModelStore* store = nullptr, int handoverBays = kBlendBays);
+                                 ModelStore* store = nullptr, int handoverBays = kBlendBays,
+                                 const std::string& cacheDir = "");
 
 /// Irregularity the wheels see: vertical (m, rail top higher = positive) per rail at x.
 using VerticalIrregularity = std::function<double(int rail, double x)>;

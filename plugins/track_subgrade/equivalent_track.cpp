@@ -1,4 +1,5 @@
 #include "plugins/track_subgrade/equivalent_track.h"
+#include "plugins/track_subgrade/equivalent_track_cache.h"
 
 #include "plugins/track_subgrade/nonnegative_least_squares.h"
 
@@ -168,19 +169,26 @@ EquivalentTrack fitEquivalentTrackOfSection(const track::ReducedModel& rm, doubl
 
 EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& rm, double fastenerSpacing,
                                          bool diagonalDamping, double maxFrequency,
-                                         double maxDampingRate, ModelStore* store) {
-    if (store == nullptr)
-        return fitEquivalentTrackOfSection(rm, fastenerSpacing, diagonalDamping, maxFrequency, maxDampingRate);
-    // The fit is a function of these inputs only: parallel cases on one track share one.
+                                         double maxDampingRate, ModelStore* store,
+                                         const std::string& cacheDir) {
+    // The fit is a function of these inputs and of its code only: parallel cases on one track
+    // share one, later processes load it.
     std::ostringstream key;
     key.precision(17);
-    key << "track_subgrade/equivalent/" << rm.hash << ' ' << diagonalDamping << ' ' << fastenerSpacing
-        << ' ' << maxFrequency << ' ' << maxDampingRate;
-    return *std::static_pointer_cast<const EquivalentTrack>(
-        store->getOrMake(key.str(), [&]() -> std::shared_ptr<const void> {
-            return std::make_shared<const EquivalentTrack>(fitEquivalentTrackOfSection(
-                rm, fastenerSpacing, diagonalDamping, maxFrequency, maxDampingRate));
-        }));
+    key << "track_subgrade/equivalent/" << rm.hash << ' ' << equivalentTrackCodeVersion() << ' '
+        << diagonalDamping << ' ' << fastenerSpacing << ' ' << maxFrequency << ' ' << maxDampingRate;
+    auto fit = [&] {
+        const std::string path = cacheDir.empty() ? "" : equivalentTrackCachePath(cacheDir, key.str());
+        if (!path.empty())
+            if (auto cached = loadEquivalentTrack(path, key.str())) return *cached;
+        EquivalentTrack eq =
+            fitEquivalentTrackOfSection(rm, fastenerSpacing, diagonalDamping, maxFrequency, maxDampingRate);
+        if (!path.empty()) (void)saveEquivalentTrack(path, key.str(), eq);
+        return eq;
+    };
+    if (store == nullptr) return fit();
+    return *std::static_pointer_cast<const EquivalentTrack>(store->getOrMake(
+        key.str(), [&]() -> std::shared_ptr<const void> { return std::make_shared<const EquivalentTrack>(fit()); }));
 }
 
 double solveHertzOnCompliance(double compression, double compliance, double contactConstant, double guess) {

@@ -100,10 +100,13 @@ std::vector<RailPoint> equivalentTrackMatchPoints(const track::ReducedModel& mod
 /// The section's receptance at equivalentTrackMatchPoints (mean of the two) and the fit, with
 /// the oscillators limited to the section's highest dynamic frequency and damping rate.
 /// Kept in `store` (the host's, shared by the process's cases; null: fitted every time) under
-/// the model's hash and the other inputs: the fit costs about 2 s for the default track.
+/// the model's hash and the other inputs: the fit costs about 2 s for the default track. With
+/// a `cacheDir`, also on disk beside the reduced model (equivalent_track_cache.h), so that
+/// every later process loads it.
 EquivalentTrack equivalentTrackOfSection(const track::ReducedModel& model, double fastenerSpacing,
                                          bool diagonalDamping, double maxFrequency,
-                                         double maxDampingRate, ModelStore* store = nullptr);
+                                         double maxDampingRate, ModelStore* store = nullptr,
+                                         const std::string& cacheDir = "");
 
 /// The load P (N, ≥ 0) of a wheel with free compression `compression` (m; what it would be if
 /// the track's quasi-static part did not deflect) on a quasi-static compliance `compliance`
