@@ -46,4 +46,10 @@ nlohmann::json calcEisenmannCheck(const CheckedCase& c, const CheckedCase* refer
 /// entry per probe line of the cases the traffic names.
 nlohmann::json calcSettlementCheck(const ResultsFolder& folder, const std::string& inputFile);
 
+/// Before a run: reads the settlement input with the soil layers of `trackFile` and checks
+/// that every traffic share has the axle load and speed of one of `loadSpeeds` (t, km/h: the
+/// cases the run will make). Throws InputError naming the file, line and key.
+void checkSettlementTraffic(const std::string& inputFile, const std::string& trackFile,
+                            const std::vector<std::pair<double, double>>& loadSpeeds);
+
 } // namespace trackbed

@@ -53,4 +53,8 @@ std::string codeChecksText(const nlohmann::json& report);
 /// The same as Markdown tables under "### " headings, for a scenario's report.md.
 std::string codeChecksMarkdown(const nlohmann::json& report);
 
+/// The settlement alone (calcCodeChecks' "settlement", or calcSettlementCheck's result) as
+/// Markdown under a "### " heading.
+std::string settlementMarkdown(const nlohmann::json& settlement);
+
 } // namespace trackbed

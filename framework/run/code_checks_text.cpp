@@ -178,7 +178,7 @@ Section settlementSection(const nlohmann::json& st) {
     for (const auto& m : st["mix"]) {
         std::string ids;
         for (const auto& id : m["cases"]) ids += (ids.empty() ? "" : ", ") + str(id);
-        s.notes.push_back(fmt("traffic %.4g t at %.4g km/h, share %.4g: N = %.4g axle passes (cases %s; per depth the largest sigma_zz of them)",
+        s.notes.push_back(fmt("traffic %.4g t at %.4g km/h, share %.4g: N = %.4g axle passes (cases %s; per depth the largest sigma_d of them)",
                               num(m["axle_load_t"]), num(m["speed_kmh"]), num(m["share"]), num(m["axle_passes"]),
                               ids.c_str()));
     }
@@ -234,6 +234,18 @@ std::vector<std::string> notChecked(const nlohmann::json& r) {
     return out;
 }
 
+std::string markdownOf(const Section& sec) {
+    std::ostringstream s;
+    s << "\n### " << sec.title << "\n";
+    for (const std::string& n : sec.notes) s << (&n == &sec.notes.front() ? "\n- " : "- ") << n << '\n';
+    for (const auto& [caption, t] : sec.tables) {
+        s << '\n';
+        if (!caption.empty()) s << caption << ":\n\n";
+        s << t.markdown();
+    }
+    return s.str();
+}
+
 } // namespace
 
 std::string codeChecksText(const nlohmann::json& r) {
@@ -254,16 +266,10 @@ std::string codeChecksText(const nlohmann::json& r) {
 std::string codeChecksMarkdown(const nlohmann::json& r) {
     std::ostringstream s;
     for (const std::string& n : notChecked(r)) s << "- " << n << '\n';
-    for (const Section& sec : sections(r)) {
-        s << "\n### " << sec.title << "\n\n";
-        for (const std::string& n : sec.notes) s << "- " << n << '\n';
-        for (const auto& [caption, t] : sec.tables) {
-            s << '\n';
-            if (!caption.empty()) s << caption << ":\n\n";
-            s << t.markdown();
-        }
-    }
+    for (const Section& sec : sections(r)) s << markdownOf(sec);
     return s.str();
 }
+
+std::string settlementMarkdown(const nlohmann::json& settlement) { return markdownOf(settlementSection(settlement)); }
 
 } // namespace trackbed

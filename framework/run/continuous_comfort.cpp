@@ -22,9 +22,9 @@ struct WeightingParameters {
 };
 
 // Wb: ISO 2631-4:2001 (the vertical weighting EN 12299 uses for Cc_z).
-constexpr WeightingParameters kWb{0.4, 100.0, 16.0, 16.0, 0.63, true, 2.5, 0.8, 4.0, 0.8, 0.4};
+constexpr WeightingParameters kWb{0.4, kComfortBandHighHz, 16.0, 16.0, 0.63, true, 2.5, 0.8, 4.0, 0.8, 0.4};
 // Wd: ISO 2631-1:1997 (lateral and longitudinal, Cc_x and Cc_y).
-constexpr WeightingParameters kWd{0.4, 100.0, 2.0, 2.0, 0.63, false, 0.0, 0.0, 0.0, 0.0, 1.0};
+constexpr WeightingParameters kWd{0.4, kComfortBandHighHz, 2.0, 2.0, 0.63, false, 0.0, 0.0, 0.0, 0.0, 1.0};
 
 Complex transfer(const WeightingParameters& p, double f) {
     const Complex s(0.0, 2.0 * M_PI * f);

@@ -13,6 +13,10 @@
 
 namespace trackbed {
 
+/// The upper band-limiting frequency (Hz) of both weightings (ISO 2631-1:1997 Annex A): the
+/// band Cc holds content of.
+constexpr double kComfortBandHighHz = 100.0;
+
 /// The weighting's transfer function at `frequencyHz`: Wb for Vertical, Wd for Lateral.
 std::complex<double> comfortWeighting(RideDirection direction, double frequencyHz);
 

@@ -234,4 +234,19 @@ nlohmann::json calcSettlementCheck(const ResultsFolder& folder, const std::strin
             {"lines", lines}};
 }
 
+void checkSettlementTraffic(const std::string& inputFile, const std::string& trackFile,
+                            const std::vector<std::pair<double, double>>& loadSpeeds) {
+    const SettlementInput in = readSettlementInput(inputFile, layerNames(track::readTrackDescription(trackFile)));
+    std::string available;
+    for (const auto& [t, kmh] : loadSpeeds) available += (available.empty() ? "" : ", ") + loadSpeed(t, kmh);
+    for (const TrafficShare& share : in.mix) {
+        const bool run = std::any_of(loadSpeeds.begin(), loadSpeeds.end(), [&](const auto& c) {
+            return c.first == share.axleLoadT && c.second == share.speedKmh;
+        });
+        if (!run)
+            throw InputError(share.where, loadSpeed(share.axleLoadT, share.speedKmh),
+                             "the axle load and speed of a case the run makes: " + available);
+    }
+}
+
 } // namespace trackbed
