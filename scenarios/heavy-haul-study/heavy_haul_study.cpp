@@ -10,14 +10,19 @@
 //        trackbed run heavy-haul-study --set preset=quick --set seeds=1..20   (Monte Carlo)
 //        trackbed run heavy-haul-study --set seeds=4 --set seeds_until_ci=0.05 (add seeds until
 //        every mean is known to ± 5 %; framework/api/seed_parameters.h)
+//        trackbed run heavy-haul-study --set preset=quick --set settlement=traffic.toml
+//        (the report adds the settlement over the design life; docs/settlement.md)
 //        (axle_loads: those of the wagon-<load>t.urdf files found, wagon_files.h)
 //
 // 1. parameters() declares what a user may set.
 // 2. cases() turns them into one case per (axle load, speed, seed); 5 km/h runs without
 //    irregularity and stands for the static response (as in the study).
-// 3. report() writes tables, plots and the comparison with the study (study_report.cpp), and
-//    with two seeds or more the spread over them (seed_spread.cpp).
+// 3. report() writes tables, plots and the comparison with the study (study_report.cpp), with
+//    two seeds or more the spread over them (seed_spread.cpp), then the framework's sections:
+//    running safety, ride, stress state, design-code checks and, with --set settlement=FILE,
+//    the settlement over the design life (framework/api/engineering_report.h).
 #include "framework/api/data_files.h"
+#include "framework/api/engineering_report.h"
 #include "framework/api/output_format.h"
 #include "framework/api/scenario.h"
 #include "framework/api/plugin_api.h"
@@ -336,6 +341,7 @@ public:
              "height (m) above the rail top of the car-body floor points the ride is evaluated at", "m"},
         };
         all.insert(all.end(), model.begin(), model.end());
+        all.push_back(settlementInputParameter());
         return all;
     }
 
@@ -361,6 +367,8 @@ public:
                     out.push_back(makeCase(p, files, probes, satoA, load, v, seed, reference));
             }
         }
+        // A settlement input is checked against these cases now, not after they have run.
+        checkSettlementInput(p.string(kSettlementInputKey), out);
         return out;
     }
 

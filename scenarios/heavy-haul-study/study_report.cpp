@@ -1,6 +1,7 @@
 #include "scenarios/heavy-haul-study/study_report.h"
 #include "scenarios/heavy-haul-study/wagon_files.h"
 
+#include "framework/api/engineering_report.h"
 #include "framework/api/output_files.h"
 #include "framework/api/result_columns.h"
 #include "framework/api/result_tables.h"
@@ -730,6 +731,11 @@ void writeStudyReport(const ParameterSet& params, const std::vector<CaseResult>&
     spread.plots = in.plots;
     spread.drawPlots = haveGnuplot();
     writeSeedSpread(results, spread, studyValues(), md);
+    // Running safety, ride, stress state, the design-code checks and the settlement: the
+    // framework's sections (framework/api/engineering_report.h), after the study's own.
+    EngineeringReportOptions engineering;
+    engineering.settlementFile = params.string(kSettlementInputKey);
+    md << engineeringSections(results, outDir, engineering).markdown();
     if (haveGnuplot()) {
         writePlotData(in);
         plotMaxima(in);

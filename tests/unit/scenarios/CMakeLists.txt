@@ -57,3 +57,17 @@ target_compile_definitions(test_heavy_haul_study_seeds_run PRIVATE
   TRACKBED_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_heavy_haul_study_seeds_run trackbed heavy_haul_study track_subgrade)
 set_tests_properties(test_heavy_haul_study_seeds_run PROPERTIES FIXTURES_REQUIRED results_sample)
+
+# The framework's engineering sections of report.md (running safety, ride, stress state,
+# design-code checks, settlement) on the results sample's report against its case summaries,
+# and --set settlement=FILE run again on a copy of it (every case reused: seconds).
+trackbed_add_gtest(test_heavy_haul_study_engineering_report LABEL unit
+  SOURCES test_heavy_haul_study_engineering_report.cpp TIMEOUT 120)
+target_link_libraries(test_heavy_haul_study_engineering_report PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_heavy_haul_study_engineering_report PRIVATE
+  TRACKBED_CLI="$<TARGET_FILE:trackbed>"
+  TRACKBED_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  RESULTS_SAMPLE_DIR="${PROJECT_BINARY_DIR}/tests/unit/framework/results-sample"
+  TRACKBED_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_heavy_haul_study_engineering_report trackbed heavy_haul_study track_subgrade)
+set_tests_properties(test_heavy_haul_study_engineering_report PROPERTIES FIXTURES_REQUIRED results_sample)

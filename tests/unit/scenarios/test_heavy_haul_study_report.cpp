@@ -383,3 +383,101 @@ TEST(HeavyHaulStudyReport, ThreeSeedsGiveMeanPlusMinusIntervalAndTheSpread) {
     EXPECT_FALSE(fs::exists(single / "tables/seed_spread_30t.csv"));
     EXPECT_EQ(readText(single / "report.md").find(" ± "), std::string::npos);
 }
+
+namespace {
+
+// A dynamic case with running safety, ride and a stress state at 0 and 3 m under the centreline.
+// `bandHz` is the resolved band of its probes; Q and Y were low-passed at 20 Hz.
+CaseResult engineeringCase(const std::string& id, double speed, double yq, double dq, double sumYkN, double bandHz,
+                           std::vector<double> wz, double deviator0, double deviator3) {
+    CaseResult r = caseWith(speed, {probeAt(0.0, 40, 3, 1, 2, 1, bandHz), probeAt(3.0, 15, 1, 0.5, 0.8, 0.2, bandHz)});
+    r.summary.id = id;
+    for (ProbeResult& p : r.summary.probes) {
+        const bool top = p.probe.depth == 0.0;
+        p.maxDeviator = 1e3 * (top ? deviator0 : deviator3);
+        p.maxMajorPrincipal = 0.9 * p.maxDeviator;
+        p.maxOctahedralShear = 0.4 * p.maxDeviator;
+        p.maxStrainZZ = top ? 2.5e-4 : 1e-4;
+        p.rainflowMaxRange = p.maxDeviator;
+        p.rainflowCycles = top ? 12.5 : 8;
+    }
+    RunningSafetySummary s;
+    s.standard = "en14363";
+    s.lateralForces = "made-up creep forces";
+    s.zoneEnd = 12.0;
+    s.lowPassHz = 20.0;
+    s.windowLength = 2.0;
+    s.windowStep = 0.5;
+    s.prudhommeAlpha = 0.85;
+    s.maxYOverQ = {yq, 0.8, yq <= 0.8, 1, "left", 1.0, 6.0};
+    s.maxWheelUnloadingRatio = {dq, 0.6, dq <= 0.6, 2, "right", 1.1, 7.0};
+    s.maxSumY = {1e3 * sumYkN, 91885.0, 1e3 * sumYkN <= 91885.0, 3, "", 1.2, 8.0};
+    r.summary.safety = s;
+    RideSummary ride;
+    ride.sperlingLowHz = 0.5;
+    ride.sperlingHighHz = 30.0;
+    for (double w : wz) {
+        RidePoint p;
+        p.recordLength = 2.5;
+        p.maxAbsVertical = 1.2;
+        p.maxAbsLateral = 0.4;
+        p.sperlingVertical = w;
+        p.sperlingLateral = w / 2;
+        ride.points.push_back(p);
+    }
+    r.summary.ride = ride;
+    return r;
+}
+
+} // namespace
+
+// The framework's engineering sections in the study's report.md (framework/api/engineering_report.h):
+// each case's values, the worst case in bold, a failed limit marked, values whose band reaches
+// beyond the resolved band marked; the checks that need a sweep summary say why they were not made.
+TEST(HeavyHaulStudyReport, EngineeringSectionsShowEachCaseTheWorstAndTheBands) {
+    PluginHost host;
+    std::unique_ptr<Scenario> study = loadStudy(host);
+    ParameterSet params(study->parameters());
+    const fs::path out = fs::path(TRACKBED_BINARY_DIR) / "tests/unit/scenarios" /
+                         (studyTableOverridden() ? "study_report_engineering_installed" : "study_report_engineering");
+    fs::remove_all(out);
+    fs::create_directories(out);
+    // 60 km/h: ΔQ/Q0 0.7 against 0.6 (117 % of the limit: the worst), band 20 Hz (the 20 Hz
+    // low-pass is inside it); 100 km/h: band 10 Hz, so its forces' 20 Hz band is beyond it.
+    study->report(params,
+                  {caseWith(5, {probeAt(0.0, 20, 0, NAN, NAN, NAN, 20), probeAt(3.0, 8, 0, NAN, NAN, NAN, 20)}),
+                   engineeringCase("30t_60kmh_seed1", 60, 0.1, 0.7, 20, 20, {2.5, 2.8}, 30, 10),
+                   engineeringCase("30t_100kmh_seed1", 100, 0.3, 0.2, 50, 10, {NAN, NAN}, 45, 12)},
+                  out.string());
+    const auto lines = markdownLines(out / "report.md");
+    const std::string report = readText(out / "report.md");
+    // case, load, speed, Y/Q, limit, result, ΔQ/Q0, limit, result, ΣY, limit, result, low-pass, band
+    EXPECT_TRUE(hasLine(lines, "| **30t_60kmh_seed1** | 30 | 60 | 0.1 | 0.8 | pass | 0.7 | 0.6 | **fail** | 20 | "
+                               "91.89 | pass | 20 | 20 |"))
+        << report;
+    EXPECT_TRUE(hasLine(lines, "| 30t_100kmh_seed1 | 30 | 100 | 0.3 (beyond band) | 0.8 | pass | 0.2 (beyond band) | "
+                               "0.6 | pass | 50 (beyond band) | 91.89 | pass | 20 | 10 |"))
+        << report;
+    EXPECT_NE(report.find("Closest to its limit: **30t_60kmh_seed1** (30 t, 60 km/h), ΔQ/Q0 0.7 against 0.6 (117 % "
+                          "of the limit, **fail**) at wheelset 2 right"),
+              std::string::npos)
+        << report;
+    // Ride: the largest Wz over the points; Sperling's 30 Hz beyond either band; n/a for none.
+    EXPECT_TRUE(hasLine(lines, "| 30t_60kmh_seed1 | 30 | 60 | 2.5 | 1.2 (beyond band) | 0.4 (beyond band) | "
+                               "2.8 (beyond band) | 1.4 (beyond band) | n/a | n/a | 20 |"))
+        << report;
+    EXPECT_TRUE(hasLine(lines, "| 30t_100kmh_seed1 | 30 | 100 | 2.5 | 1.2 (beyond band) | 0.4 (beyond band) | n/a | "
+                               "n/a | n/a | n/a | 10 |"))
+        << report;
+    // Stress state: by depth for the case with the largest deviator (45 kPa at 100 km/h).
+    EXPECT_NE(report.find("### Under the centreline by depth: 30t_100kmh_seed1 (30 t, 100 km/h)"), std::string::npos)
+        << report;
+    EXPECT_TRUE(hasLine(lines, "| 3 | 10.8 | 12 | 4.8 | 100 | 12 | 8 |")) << report;
+    EXPECT_TRUE(hasLine(lines, "| 30t_60kmh_seed1 | 30 | 60 | 0 | 27 | 30 | 12 | 250 | 30 | 12.5 |")) << report;
+    // No sweep summary in this folder: the checks say why they were not made.
+    const size_t checks = report.find("## Design-code checks");
+    ASSERT_NE(checks, std::string::npos) << report;
+    EXPECT_NE(report.find("were not made: " + (out / "summary.json").string(), checks), std::string::npos) << report;
+    EXPECT_NE(report.find("## Settlement over the design life\n\nThis run names no settlement input"), std::string::npos)
+        << report;
+}
