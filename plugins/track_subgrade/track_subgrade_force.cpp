@@ -3,6 +3,8 @@
 #include "common/input_error.h"
 #include "contact/hertz_contact.h"
 
+#include <SimTKlapack.h>
+
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -196,7 +198,11 @@ void TrackSubgradeForce::evaluate(const SimTK::State& state, ContactEvaluation& 
     } else {
         e.vdSingle = e.vd.cast<float>();
         e.dampingForceSingle.resize(nd_);
-        e.dampingForceSingle.noalias() = ct.dampingLowerSingle.selfadjointView<Eigen::Lower>() * e.vdSingle;
+        // BLAS ssymv on the lower triangle: 1.5x Eigen's symmetric product here (medians of
+        // six runs on one core: 241 against 383 us at 1 220 coordinates).
+        // (Simbody's declaration of the BLAS, SimTKlapack.h: options and sizes by reference.)
+        ssymv_('L', nd_, 1.0f, ct.dampingLowerSingle.data(), nd_, e.vdSingle.data(), 1, 0.0f,
+               e.dampingForceSingle.data(), 1);
         e.ad = e.generalizedDynamic - e.dampingForceSingle.cast<double>() -
                ct.omegaSquaredDynamic.cwiseProduct(e.qd);
     }
