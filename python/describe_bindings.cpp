@@ -1,8 +1,9 @@
-// describe_vehicle and describe_track: the objects `trackbed describe vehicle|track --json`
-// prints, computed by the same functions (framework/describe/).
+// describe_vehicle, describe_track and describe_scenario: the objects `trackbed describe
+// vehicle|track|scenario --json` prints, computed by the same functions (framework/describe/).
 #include "bindings.h"
 
 #include "common/input_error.h"
+#include "framework/describe/scenario_facts.h"
 #include "framework/describe/track_facts.h"
 #include "framework/describe/vehicle_facts.h"
 
@@ -55,6 +56,11 @@ void bindDescribe(py::module_& m) {
         py::arg("probes") = std::vector<double>{},
         "The track description FILE as `trackbed describe track FILE --json` (reduce=True loads or "
         "builds the reduced model through `coupling`, as --reduce).");
+    m.def(
+        "describe_scenario", [](const std::string& name) { return toPython(scenarioFactsJson(name)); },
+        py::arg("name"),
+        "The parameters scenario NAME takes (type, default, unit, range or choices, meaning), as "
+        "`trackbed describe scenario NAME --json`.");
 }
 
 } // namespace trackbed::python

@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-from ._trackbed import InputError, describe_track, describe_vehicle, output_formats, version
+from ._trackbed import InputError, describe_scenario, describe_track, describe_vehicle, output_formats, version
 from . import _trackbed
 
 try:
@@ -18,7 +18,7 @@ try:
 except ImportError:  # histories as Table, the sweep table as a list of dicts
     _pandas = None
 
-__all__ = ["InputError", "Table", "case_summary", "describe_track", "describe_vehicle", "histories",
+__all__ = ["InputError", "Table", "case_summary", "describe_scenario", "describe_track", "describe_vehicle", "histories",
            "output_formats", "run_case", "run_scenario", "sweep_summary", "sweep_table", "version",
            "wheel_loads"]
 

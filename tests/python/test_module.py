@@ -37,6 +37,18 @@ def test_describe_track_is_the_commands_json():
     assert trackbed.describe_track(TRACK) == cli_json("describe", "track", TRACK, "--json")
 
 
+def test_describe_scenario_is_the_commands_json():
+    facts = trackbed.describe_scenario("heavy-haul-study")
+    assert facts == cli_json("describe", "scenario", "heavy-haul-study", "--json")
+    speeds = next(p for p in facts["parameters"] if p["name"] == "speeds")
+    assert speeds["unit"] == "km/h" and speeds["type"] == "number list"
+
+
+def test_describe_scenario_refuses_an_unknown_name():
+    with pytest.raises(Exception, match="no-such-scenario"):
+        trackbed.describe_scenario("no-such-scenario")
+
+
 def test_describe_refuses_a_bad_vehicle():
     with pytest.raises(trackbed.InputError, match="no-such-wagon"):
         trackbed.describe_vehicle("no-such-wagon")
