@@ -7,7 +7,7 @@ target_link_libraries(trackbed_track PUBLIC trackbed_common Eigen3::Eigen trackb
 # The model-code version (track/model_definition.h): a hash of the files whose code defines a
 # reduced model, part of its cache key, so that editing any of them makes every cached model
 # a miss. Elements, mesher, assembly, probe recovery, reduction and its solver, the cached
-# layout and its file format, and the key itself.
+# layout and its file format, and the key itself; the field rows a model may carry.
 set(TRACKBED_MODEL_CODE_SOURCES
   track/beam_element.cpp track/beam_element.h
   track/hexahedron_element.cpp track/hexahedron_element.h
@@ -20,6 +20,7 @@ set(TRACKBED_MODEL_CODE_SOURCES
   track/assembly.cpp track/assembly.h
   track/full_model.h
   track/probe_recovery.cpp track/probe_recovery.h
+  track/field_set.cpp track/field_set.h
   track/model_reduction.cpp track/model_reduction.h
   track/sparse_solver.cpp track/sparse_solver.h
   track/refined_solve.cpp track/refined_solve.h

@@ -42,6 +42,16 @@ struct ProbePoint {
     std::string label;    ///< free text for reports ("centreline", "under left rail" …)
 };
 
+/// The nodes a run can write fields at (track/field_set.h); empty unless the model was built
+/// with field output.
+struct FieldPoints {
+    std::vector<Eigen::Vector3d> points;   ///< track frame (m)
+    std::vector<std::array<int, 4>> quads; ///< faces on the planes: indices into points, cyclic
+    std::vector<int> quadLayer;            ///< track_mesh.h LayerId of each quad
+    std::vector<std::string> layerNames;   ///< by LayerId
+    double sectionX = 0.0;                 ///< x of the cross-section (m)
+};
+
 struct FullModel {
     int dofCount = 0;
     SparseMatrix stiffness; ///< K (N/m), symmetric, both triangles stored
@@ -67,6 +77,12 @@ struct FullModel {
     SparseMatrix probeStrain;
     /// Displacements at each probe: rows 3p..3p+2 = ux, uy, uz (m).
     SparseMatrix probeDisplacement;
+
+    /// Field recovery at fieldPoints, built like the probes': rows 3i..3i+2 = ux, uy, uz (m);
+    /// rows 6i..6i+5 = the stress tensor (Pa, tension positive, as probeStress); row i = σzz
+    /// as the probes' (Pa). Empty without field output.
+    FieldPoints fieldPoints;
+    SparseMatrix fieldDisplacement, fieldStress, fieldStressZZ;
 
     /// Everything that defines the model, as text; the reduced model's cache key hashes it.
     std::string definition;

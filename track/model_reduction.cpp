@@ -13,6 +13,7 @@
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -193,6 +194,7 @@ struct StaticBlock {
     SparseMatrix uzRecovery;          ///< the uz rows of the probe displacement recovery
     Eigen::MatrixXd probeStaticStress, probeStaticUz; ///< probes × m0: response to F
     Eigen::MatrixXd probeStaticTensor, probeStaticStrain; ///< 6·probes × m0: response to F
+    Eigen::MatrixXd fieldStaticDisplacement, fieldStaticStress, fieldStaticStressZZ; ///< fields: response to F
 };
 
 // X = K⁻¹ B, B = F (unit loads on the `loaded` DOFs, one column each) or B = F W with
@@ -220,6 +222,11 @@ Eigen::MatrixXd solveRailLoads(const SparseCholesky& kFactor, const SparseMatrix
 // full-order static probe response to each unit rail-node load, from X0 = K⁻¹ F.
 void fullOrderStatics(const FullModel& full, const Eigen::MatrixXd& X0, StaticBlock& s) {
     s.railFlexibility = symmetric(selectRows(X0, s.loaded));
+    if (!full.fieldPoints.points.empty()) {
+        s.fieldStaticDisplacement = full.fieldDisplacement * X0;
+        s.fieldStaticStress = full.fieldStress * X0;
+        s.fieldStaticStressZZ = full.fieldStressZZ * X0;
+    }
     const Eigen::Index probes = static_cast<Eigen::Index>(full.probes.size());
     if (probes == 0) return;
     // The uz rows of the probe displacement matrix (rows 3p + 2).
@@ -562,6 +569,27 @@ void fillQuasiStatic(const StaticBlock& s, const Eigen::MatrixXd& U, const Eigen
         red.quasiStaticProbeStress.resize(0, m0);
         red.quasiStaticProbeStrain.resize(0, m0);
     }
+    if (red.hasFields()) {
+        // The field rows hold the dynamic columns only.
+        const Eigen::MatrixXd share = invLambdaD.asDiagonal() * Ud.transpose();
+        red.quasiStaticFieldDisplacement = s.fieldStaticDisplacement - red.fieldDisplacementRows * share;
+        red.quasiStaticFieldStress = s.fieldStaticStress - red.fieldStressRows * share;
+        red.quasiStaticFieldStressZZ = s.fieldStaticStressZZ - red.fieldStressZZRows * share;
+    }
+}
+
+// S [Q0 | Z] Y over the first `columns` Ritz coordinates, for a recovery S with many rows:
+// row block by row block, so the rows × m product of the whole basis is never held.
+Eigen::MatrixXd recoveredColumns(const RitzBasis& basis, const SparseMatrix& S,
+                                 const Eigen::MatrixXd& Y, Eigen::Index columns) {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor, int> byRows = S;
+    Eigen::MatrixXd out(S.rows(), columns);
+    for (Eigen::Index r0 = 0; r0 < S.rows(); r0 += chunkRows) {
+        const Eigen::Index h = std::min(chunkRows, S.rows() - r0);
+        const SparseMatrix block = byRows.middleRows(r0, h);
+        out.middleRows(r0, h).noalias() = basis.recovered(block) * Y.leftCols(columns);
+    }
+    return out;
 }
 
 // Step 4: the reduced model from the Ritz pairs (λ, Y) of [Q0 | Z].
@@ -586,6 +614,12 @@ ReducedModel assembleReducedModel(const FullModel& full, const StaticBlock& s,
         red.probeStressRows.resize(0, basis.m);
         red.probeStrainRows.resize(0, basis.m);
     }
+    if (!full.fieldPoints.points.empty()) {
+        red.fieldPoints = full.fieldPoints;
+        red.fieldDisplacementRows = recoveredColumns(basis, full.fieldDisplacement, Y, red.dynamicCount);
+        red.fieldStressRows = recoveredColumns(basis, full.fieldStress, Y, red.dynamicCount);
+        red.fieldStressZZRows = recoveredColumns(basis, full.fieldStressZZ, Y, red.dynamicCount);
+    }
     fillDamping(full, basis, Y, lambda, red);
     fillQuasiStatic(s, U, lambda, red);
     return red;
@@ -602,6 +636,7 @@ std::string ReductionSettings::describe() const {
       << "\nshiftFrequenciesHz=";
     for (double f : shiftFrequenciesHz) s << f << " ";
     s << "\n";
+    if (fields.enabled) s << fields.describe();
     return s.str();
 }
 
@@ -618,6 +653,9 @@ ReducedModel reduceModel(const FullModel& full, const ReductionSettings& setting
         throw NumericalError("reduceModel: K is " + std::to_string(full.stiffness.rows()) +
                              " and M " + std::to_string(full.mass.rows()) + " rows, dofCount " +
                              std::to_string(n));
+    if (settings.fields.enabled != !full.fieldPoints.points.empty())
+        throw std::logic_error("reduceModel: field rows asked for and built disagree "
+                               "(build the FullModel with buildFullModelWithFields)");
     // 1. Static block.
     report("factorising K", 0.0);
     auto t0 = Clock::now();

@@ -18,6 +18,7 @@
 // docs/reduction.md gives the reasons and the measurements.
 #pragma once
 
+#include "track/field_set.h"
 #include "track/full_model.h"
 #include "track/reduced_model.h"
 
@@ -66,8 +67,11 @@ struct ReductionSettings {
     /// basis grows from 1 344 to 1 808 coordinates (832 to 1 220 dynamic), as nine plain
     /// blocks do, which reach only 1.12/1.06 in 1–50 Hz.
     int dashpotBlocks = 1;
+    /// Field rows (track/field_set.h); the FullModel must carry them (buildFullModelWithFields).
+    FieldSetSpec fields;
 
-    /// Canonical text of every setting (part of the cache key).
+    /// Canonical text of every setting (part of the cache key); the field set's only when
+    /// enabled, so that a model without fields has the text it had before fields existed.
     std::string describe() const;
 };
 

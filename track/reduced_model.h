@@ -72,10 +72,23 @@ struct ReducedModel {
     Eigen::MatrixXd quasiStaticProbeStress;       ///< 6·probes × railDofCount()
     Eigen::MatrixXd quasiStaticProbeStrain;       ///< 6·probes × railDofCount()
 
+    // --- fields (optional: empty unless built with field output, track/field_set.h) --------
+    // As the probes', over the dynamic coordinates only (a run's fields are rows · q_d plus
+    // the quasi-static part from the rail-node loads P, as the probes'):
+    //   u(point i)  = fieldDisplacementRows(3i..3i+2, :) · q_d + quasiStaticFieldDisplacement(3i.., :) · P
+    //   σ(point i)  = fieldStressRows(6i..6i+5, :) · q_d + quasiStaticFieldStress(6i.., :) · P
+    //   σzz(point i) = fieldStressZZRows(i, :) · q_d + quasiStaticFieldStressZZ(i, :) · P
+    // (m, Pa tension positive, Voigt as probeStressRows).
+    FieldPoints fieldPoints;
+    Eigen::MatrixXd fieldDisplacementRows, fieldStressRows, fieldStressZZRows; ///< × dynamicCount
+    Eigen::MatrixXd quasiStaticFieldDisplacement, quasiStaticFieldStress,
+        quasiStaticFieldStressZZ; ///< × railDofCount()
+
     std::string hash;              ///< cache key of the FullModel definition + reduction settings
     std::string method;            ///< e.g. "load-dependent Ritz, 1068 static + 2x200 Krylov"
 
     int size() const { return static_cast<int>(omegaSquared.size()); }
+    bool hasFields() const { return !fieldPoints.points.empty(); }
     /// Rail-node DOFs of both rails: 2 per node (uz, θy), rail 0 first.
     int railDofCount() const {
         return 2 * static_cast<int>(rails[0].x.size() + rails[1].x.size());

@@ -18,7 +18,7 @@ namespace {
 
 constexpr char magic[8] = {'T', 'B', 'R', 'E', 'D', 'M', 'D', 'L'};
 // Bump when the payload layout or the meaning of a ReducedModel field changes.
-constexpr std::uint32_t formatVersion = 2; // 2: the probes' stress and strain tensors
+constexpr std::uint32_t formatVersion = 3; // 2: the probes' stress and strain tensors; 3: fields
 constexpr size_t hashLength = 16;
 constexpr size_t headerSize = sizeof magic + sizeof(std::uint32_t) + hashLength +
                               sizeof(std::uint64_t) + sizeof(std::uint64_t);
@@ -131,6 +131,22 @@ std::string encode(const ReducedModel& m) {
     w.matrix(m.probeStrainRows);
     w.matrix(m.quasiStaticProbeStress);
     w.matrix(m.quasiStaticProbeStrain);
+    const FieldPoints& f = m.fieldPoints;
+    w.pod<std::uint64_t>(f.points.size());
+    for (const auto& p : f.points)
+        for (int c = 0; c < 3; ++c) w.pod<double>(p[c]);
+    w.pod<std::uint64_t>(f.quads.size());
+    for (size_t q = 0; q < f.quads.size(); ++q) {
+        for (int i : f.quads[q]) w.pod<std::int32_t>(i);
+        w.pod<std::int32_t>(f.quadLayer[q]);
+    }
+    w.pod(f.sectionX);
+    w.pod<std::uint64_t>(f.layerNames.size());
+    for (const std::string& name : f.layerNames) w.text(name);
+    for (const Eigen::MatrixXd* rows : {&m.fieldDisplacementRows, &m.fieldStressRows, &m.fieldStressZZRows,
+                                        &m.quasiStaticFieldDisplacement, &m.quasiStaticFieldStress,
+                                        &m.quasiStaticFieldStressZZ})
+        w.matrix(*rows);
     w.text(m.hash);
     w.text(m.method);
     return w.bytes();
@@ -177,6 +193,31 @@ ReducedModel decode(const char* data, size_t size) {
     m.probeStrainRows = r.matrix();
     m.quasiStaticProbeStress = r.matrix();
     m.quasiStaticProbeStrain = r.matrix();
+    FieldPoints& f = m.fieldPoints;
+    const auto points = r.pod<std::uint64_t>();
+    if (points > size) throw Malformed{};
+    f.points.resize(points);
+    for (auto& p : f.points)
+        for (int c = 0; c < 3; ++c) p[c] = r.pod<double>();
+    const auto quads = r.pod<std::uint64_t>();
+    if (quads > size) throw Malformed{};
+    f.quads.resize(quads);
+    f.quadLayer.resize(quads);
+    for (size_t q = 0; q < quads; ++q) {
+        for (int& i : f.quads[q]) {
+            i = r.pod<std::int32_t>();
+            if (i < 0 || static_cast<std::uint64_t>(i) >= points) throw Malformed{};
+        }
+        f.quadLayer[q] = r.pod<std::int32_t>();
+    }
+    f.sectionX = r.pod<double>();
+    const auto layers = r.pod<std::uint64_t>();
+    if (layers > size) throw Malformed{};
+    for (std::uint64_t l = 0; l < layers; ++l) f.layerNames.push_back(r.text());
+    for (Eigen::MatrixXd* rows : {&m.fieldDisplacementRows, &m.fieldStressRows, &m.fieldStressZZRows,
+                                  &m.quasiStaticFieldDisplacement, &m.quasiStaticFieldStress,
+                                  &m.quasiStaticFieldStressZZ})
+        *rows = r.matrix();
     m.hash = r.text();
     m.method = r.text();
     const auto P = static_cast<Eigen::Index>(probes);
@@ -191,6 +232,17 @@ ReducedModel decode(const char* data, size_t size) {
         if (rows->rows() != 6 * P || rows->cols() != n) throw Malformed{};
     for (const Eigen::MatrixXd* qs : {&m.quasiStaticProbeStress, &m.quasiStaticProbeStrain})
         if (qs->rows() != 6 * P || qs->cols() != d) throw Malformed{};
+    // Field rows: none, or 3, 6 and 1 rows per point over the dynamic coordinates, and as many
+    // over the rail DOFs (the quasi-static part).
+    const auto F = static_cast<Eigen::Index>(points);
+    const auto fieldShape = [F](const Eigen::MatrixXd& a, Eigen::Index perPoint, Eigen::Index cols) {
+        return F == 0 ? a.size() == 0 : a.rows() == perPoint * F && a.cols() == cols;
+    };
+    const Eigen::Index nd = m.dynamicCount;
+    if (!fieldShape(m.fieldDisplacementRows, 3, nd) || !fieldShape(m.fieldStressRows, 6, nd) ||
+        !fieldShape(m.fieldStressZZRows, 1, nd) || !fieldShape(m.quasiStaticFieldDisplacement, 3, d) ||
+        !fieldShape(m.quasiStaticFieldStress, 6, d) || !fieldShape(m.quasiStaticFieldStressZZ, 1, d))
+        throw Malformed{};
     return m;
 }
 
