@@ -5,6 +5,7 @@
 
 #include "common/input_error.h"
 #include "common/writable_folder.h"
+#include "framework/api/field_output.h"
 #include "framework/api/output_format.h"
 #include "framework/plugin/plugin_host.h"
 #include "framework/run/sweep_runner.h"
@@ -102,7 +103,7 @@ private:
 
 const char* const kCaseKeys =
     "id, coupling, vehicle, cars, consist, speed_kmh, axle_load_t, track, probes, output_rate_hz, "
-    "output_format, time_step_s, integrator, modal_track_damping, quasi_static, irregularity, "
+    "output_format, field_output_hz, time_step_s, integrator, modal_track_damping, quasi_static, irregularity, "
     "lead_distance_m, lead_distance_irregular_m, trail_distance_m, quasi_static_step_m";
 
 ProbeSpec probeFrom(const py::handle& item) {
@@ -155,6 +156,7 @@ CaseSpec caseFrom(const py::dict& dict) {
         for (const auto& item : probes) c.probes.push_back(probeFrom(item));
     d.read("output_rate_hz", c.outputRateHz);
     d.read("output_format", c.outputFormat);
+    d.read("field_output_hz", c.fieldOutputHz);
     d.read("time_step_s", c.timeStep);
     d.read("integrator", c.integrator);
     d.read("modal_track_damping", c.modalTrackDamping);
@@ -169,6 +171,7 @@ CaseSpec caseFrom(const py::dict& dict) {
     if (c.probes.empty())
         throw InputError(InputLocation{"case", 0, "probes"}, "(none)", "at least one probe");
     checkOutputFormat(c.outputFormat, c.id);
+    checkFieldOutput(c.fieldOutputHz, c.outputRateHz, c.id);
     return c;
 }
 

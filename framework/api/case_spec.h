@@ -68,6 +68,9 @@ struct CaseSpec {
     double outputRateHz = 1000.0;
     /// Files of the time histories: "csv", "hdf5" or "both" (framework/api/output_format.h).
     std::string outputFormat = "csv";
+    /// Rate (Hz) of the VTK field snapshots of a dynamic case (framework/api/field_output.h);
+    /// 0: none.
+    double fieldOutputHz = 0.0;
     double timeStep = 0.0;        ///< 0: the integrator's default
     /// "auto" (velocity Verlet where it is stable at the step for the track model, else RK3),
     /// "verlet" (one evaluation per step) or "rk3" (Kutta's RK3, three); docs/coupling.md,

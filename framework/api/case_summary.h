@@ -54,6 +54,8 @@ struct CaseTiming {
     double contact = 0.0;
     double probes = 0.0;
     double output = 0.0;
+    /// Reconstructing and writing the field snapshots (docs/fields.md); 0 without them.
+    double fields = 0.0;
     long forceEvaluations = 0;
 };
 

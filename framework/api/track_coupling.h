@@ -11,13 +11,15 @@
 // Optional capabilities (each nullptr when the coupling does not have it), so that the core
 // interface stays small: quasiStatic() (static probe response to moving loads),
 // secondOrderStates() (its Z as position/velocity pairs for the velocity Verlet integrator),
-// linearBlockBounds() (for the integrators' stability check).
+// linearBlockBounds() (for the integrators' stability check), fieldSnapshots() (whole fields
+// for the VTK time series, field_snapshots.h).
 //
 // Frames: track frame = Simbody Ground (x along the track in the running direction, y left,
 // z up, z = 0 the undeflected rail top); SI units.
 #pragma once
 
 #include "framework/api/case_spec.h"
+#include "framework/api/field_snapshots.h"
 #include "framework/api/model_store.h"
 #include "framework/api/state_layout.h"
 
@@ -42,6 +44,8 @@ struct CouplingSetup {
     double speed = 0.0;                 ///< m/s
     /// Use only the diagonal of the track damping (faster; see the coupling's docs).
     bool modalDamping = false;
+    /// Prepare the model so that fieldSnapshots() can reconstruct fields (the case writes them).
+    bool fields = false;
     /// Where prepare() reports a long build of its model: the stage, and the estimated
     /// fraction of the build done (0 … 1, non-decreasing). Empty: report nothing.
     std::function<void(const std::string& stage, double fraction)> progress;
@@ -160,6 +164,8 @@ public:
 
     virtual const QuasiStaticResponse* quasiStatic() const { return nullptr; }
     virtual const SecondOrderStates* secondOrderStates() const { return nullptr; }
+    /// After a prepare() with CouplingSetup::fields.
+    virtual const FieldSnapshots* fieldSnapshots() const { return nullptr; }
     /// Bounds of the coupling's linear block for the stability check (after prepare);
     /// zeros when not known.
     virtual LinearBlockBounds linearBlockBounds() const { return {}; }

@@ -5,7 +5,7 @@
 // plugin side; the host's proxy (framework/plugin/track_coupling_proxy.h) implements
 // TrackCoupling, and the capabilities, on top of the port and throws the host's own exceptions.
 //
-// The capabilities (quasiStatic(), secondOrderStates()) are objects of the plugin: the port asks
+// The capabilities (quasiStatic(), secondOrderStates(), fieldSnapshots()) are objects of the plugin: the port asks
 // whether the coupling has one and calls it itself, so the host never calls them directly.
 //
 // Not through a port: Simbody calls the force elements that build() adds, and the plugin calls
@@ -50,6 +50,11 @@ public:
     /// Its secondOrderZ(); a failure when the coupling does not have it.
     virtual BoundaryStatus secondOrderZ(const SimTK::State& state,
                                         std::vector<SecondOrderZBlock>& out) const noexcept = 0;
+    /// Whether the coupling has the FieldSnapshots capability now; its methods (failures
+    /// when it does not have it).
+    virtual BoundaryStatus hasFieldSnapshots(bool& out) const noexcept = 0;
+    virtual BoundaryStatus fieldGeometry(FieldGeometry& out) const noexcept = 0;
+    virtual BoundaryStatus sampleField(const SimTK::State& state, FieldSample& out) const noexcept = 0;
 };
 
 /// The plugin side of a TrackCouplingPort: calls the plugin's TrackCoupling, catches on the
@@ -102,6 +107,15 @@ public:
         return callGuarded([&] {
             out = required(coupling_->secondOrderStates(), "SecondOrderStates").secondOrderZ(state);
         });
+    }
+    BoundaryStatus hasFieldSnapshots(bool& out) const noexcept override {
+        return callGuarded([&] { out = coupling_->fieldSnapshots() != nullptr; });
+    }
+    BoundaryStatus fieldGeometry(FieldGeometry& out) const noexcept override {
+        return callGuarded([&] { out = required(coupling_->fieldSnapshots(), "FieldSnapshots").fieldGeometry(); });
+    }
+    BoundaryStatus sampleField(const SimTK::State& state, FieldSample& out) const noexcept override {
+        return callGuarded([&] { required(coupling_->fieldSnapshots(), "FieldSnapshots").sampleField(state, out); });
     }
 
 private:

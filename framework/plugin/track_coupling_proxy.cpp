@@ -64,6 +64,12 @@ const SecondOrderStates* TrackCouplingProxy::secondOrderStates() const {
     return has ? &secondOrder_ : nullptr;
 }
 
+const FieldSnapshots* TrackCouplingProxy::fieldSnapshots() const {
+    bool has = false;
+    expectOk(port_->hasFieldSnapshots(has), "fieldSnapshots");
+    return has ? &fieldSnapshots_ : nullptr;
+}
+
 LinearBlockBounds TrackCouplingProxy::linearBlockBounds() const {
     LinearBlockBounds out;
     expectOk(port_->linearBlockBounds(out), "linearBlockBounds");
@@ -84,6 +90,17 @@ TrackCouplingProxy::SecondOrderProxy::secondOrderZ(const SimTK::State& state) co
     std::vector<SecondOrderZBlock> out;
     owner_.expectOk(owner_.port_->secondOrderZ(state, out), "secondOrderStates()->secondOrderZ");
     return out;
+}
+
+FieldGeometry TrackCouplingProxy::FieldSnapshotsProxy::fieldGeometry() const {
+    FieldGeometry out;
+    owner_.expectOk(owner_.port_->fieldGeometry(out), "fieldSnapshots()->fieldGeometry");
+    return out;
+}
+
+void TrackCouplingProxy::FieldSnapshotsProxy::sampleField(const SimTK::State& state,
+                                                           FieldSample& out) const {
+    owner_.expectOk(owner_.port_->sampleField(state, out), "fieldSnapshots()->sampleField");
 }
 
 } // namespace trackbed

@@ -34,6 +34,7 @@ public:
     /// This proxy's own capability objects, when the plugin's coupling has them.
     const QuasiStaticResponse* quasiStatic() const override;
     const SecondOrderStates* secondOrderStates() const override;
+    const FieldSnapshots* fieldSnapshots() const override;
     LinearBlockBounds linearBlockBounds() const override;
 
 private:
@@ -56,12 +57,23 @@ private:
         const TrackCouplingProxy& owner_;
     };
 
+    class FieldSnapshotsProxy final : public FieldSnapshots {
+    public:
+        explicit FieldSnapshotsProxy(const TrackCouplingProxy& owner) : owner_(owner) {}
+        FieldGeometry fieldGeometry() const override;
+        void sampleField(const SimTK::State& state, FieldSample& out) const override;
+
+    private:
+        const TrackCouplingProxy& owner_;
+    };
+
     void expectOk(const BoundaryStatus& status, const char* method) const;
 
     std::unique_ptr<TrackCouplingPort> port_;
     std::string origin_;
     QuasiStaticProxy quasiStatic_{*this};
     SecondOrderProxy secondOrder_{*this};
+    FieldSnapshotsProxy fieldSnapshots_{*this};
 };
 
 } // namespace trackbed

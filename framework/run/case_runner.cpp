@@ -8,10 +8,12 @@
 #include "framework/run/safety_ride_recorder.h"
 #include "framework/run/safety_standards.h"
 #include "framework/run/stress_state_recorder.h"
+#include "framework/run/vtk_field_series.h"
 
 #include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "common/zero_phase_low_pass.h"
+#include "framework/api/field_output.h"
 #include "framework/api/output_format.h"
 #include "framework/api/track_coupling.h"
 #include "framework/api/registry.h"
@@ -210,7 +212,7 @@ struct RunRecord {
     double simulated = 0.0;
     long steps = 0;
     double takenStep = 0.0, requestedStep = 0.0; ///< dynamic runs only
-    double integrationSeconds = 0.0, probeSeconds = 0.0, outputSeconds = 0.0;
+    double integrationSeconds = 0.0, probeSeconds = 0.0, outputSeconds = 0.0, fieldSeconds = 0.0;
     std::optional<RunningSafetySummary> safety; ///< dynamic runs only
     std::optional<RideSummary> ride;
 };
@@ -329,6 +331,15 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
     std::unique_ptr<TableSink> wheelLoads = output.openTable(wheelLoadLayout(train.wheelsets.size()));
     SafetyRideRecorder safetyRide(train, spec, place.zoneStart, place.zoneEnd);
     StressStateRecorder stressState;
+    // Field snapshots every fieldStride-th output sample (docs/fields.md).
+    const long fieldStride = fieldOutputStride(spec.fieldOutputHz, spec.outputRateHz);
+    const FieldSnapshots* fieldSource = fieldStride > 0 ? coupling.fieldSnapshots() : nullptr;
+    if (fieldStride > 0 && fieldSource == nullptr)
+        throw InputError(InputLocation{"case " + spec.id, 0, kFieldOutputKey}, formatValue(spec.fieldOutputHz),
+                         "0 (none): coupling " + spec.coupling + " reconstructs no fields");
+    std::optional<VtkFieldSeries> fieldSeries;
+    if (fieldSource) fieldSeries.emplace(output.path(""), fieldSource->fieldGeometry());
+    FieldSample fieldSample;
     const long samples = static_cast<long>(std::ceil(duration / outDt));
     CouplingSample sample;
     Eigen::MatrixXd azHistory(samples, static_cast<Eigen::Index>(maxima.size()));
@@ -352,8 +363,16 @@ RunRecord runDynamic(const CaseSpec& spec, TrackCoupling& coupling, const vehicl
         for (double f : sample.wheelLoads) wrow.push_back(f / 1e3);
         wheelLoads->row(wrow);
         rec.outputSeconds += secondsSince(tOutput);
+        if (fieldSeries && k % fieldStride == 0) {
+            const auto tFields = Clock::now();
+            fieldSource->sampleField(s, fieldSample);
+            fieldSample.time = t;
+            fieldSeries->write(fieldSample);
+            rec.fieldSeconds += secondsSince(tFields);
+        }
         if (progress && k % 50 == 0) progress(double(k) / samples, t);
     }
+    if (fieldSeries) fieldSeries->finish();
     rec.simulated = duration;
     rec.steps = integ->getNumStepsTaken();
     rec.model = coupling.summary(); // before `system`, which owns the force element, goes
@@ -401,6 +420,7 @@ CaseSummary makeSummary(const CaseSpec& spec, const PreparedTrack& track,
         s.timing.contact = model.contactSeconds;
         s.timing.probes = rec.probeSeconds;
         s.timing.output = rec.outputSeconds;
+        s.timing.fields = rec.fieldSeconds;
         // Integration minus the force element: Simbody's multibody work, the suspension,
         // the integrator itself.
         s.timing.vehicle = rec.integrationSeconds - model.trackSeconds - model.contactSeconds;
@@ -429,6 +449,7 @@ void checkCaseSpec(const CaseSpec& spec) {
                          "non-negative distances (m)");
     checkSafetyRideSettings(spec.safetyRide, spec.id);
     checkOutputFormat(spec.outputFormat, spec.id);
+    checkFieldOutput(spec.fieldOutputHz, spec.outputRateHz, spec.id);
 }
 
 } // namespace
@@ -469,6 +490,8 @@ std::string caseInputsJson(const CaseSpec& spec, const std::string& trackModelHa
     j["probes"] = probes;
     j["output_rate_hz"] = spec.outputRateHz;
     j["output_format"] = spec.outputFormat; // the folder's files differ with it
+    // Only when asked for: cases finished before fields existed keep their inputs.
+    if (spec.fieldOutputHz > 0) j["field_output_hz"] = spec.fieldOutputHz;
     j["time_step_s"] = spec.timeStep;
     j["integrator"] = spec.integrator;
     j["modal_track_damping"] = spec.modalTrackDamping;
@@ -515,6 +538,7 @@ CaseResult runCase(const CaseSpec& spec, const RunSettings& settings, Registry& 
         setup.probes = spec.probes;
         setup.speed = spec.speedKmh * kmhToMs;
         setup.modalDamping = spec.modalTrackDamping;
+        setup.fields = spec.fieldOutputHz > 0;
         const PreparedTrack track = coupling->prepare(setup);
 
         // 3. Where the train starts and ends.

@@ -263,6 +263,7 @@ void readRunFigures(const Reader& r, const nlohmann::json& j, CaseSummary& s) {
         s.timing.contact = t.value("contact_s", 0.0);
         s.timing.probes = t.value("probes_s", 0.0);
         s.timing.output = t.value("output_s", 0.0);
+        s.timing.fields = t.value("fields_s", 0.0);
         s.timing.forceEvaluations = t.value("force_evaluations", 0L);
     }
 }
@@ -395,6 +396,7 @@ nlohmann::json caseSummaryToJson(const CaseSummary& s) {
         t["track_contact_s"] = s.timing.track + s.timing.contact;
         t["probes_s"] = s.timing.probes;
         t["output_s"] = s.timing.output;
+        if (s.timing.fields > 0) t["fields_s"] = s.timing.fields;
         t["force_evaluations"] = s.timing.forceEvaluations;
         j["timing"] = t;
     }

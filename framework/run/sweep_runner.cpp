@@ -5,6 +5,7 @@
 #include "framework/api/track_coupling.h"
 #include "framework/api/registry.h"
 #include "framework/api/data_files.h"
+#include "framework/api/field_output.h"
 #include "framework/api/seed_parameters.h"
 #include "framework/run/case_output.h"
 #include "framework/run/case_summary_json.h"
@@ -105,6 +106,7 @@ void checkCouplingsAndVehicles(const std::vector<CaseSpec>& cases, Registry& reg
     std::set<std::string> vehicles;
     for (const auto& c : cases) {
         checkSafetyRideSettings(c.safetyRide, c.id);
+        checkFieldOutput(c.fieldOutputHz, c.outputRateHz, c.id);
         if (c.coupling.empty() || !registry.hasTrackCoupling(c.coupling))
             registry.makeTrackCoupling(c.coupling); // throws InputError listing the known names
         if (!c.consistFile.empty()) {
@@ -120,6 +122,7 @@ std::string modelKey(const CaseSpec& c) {
     std::ostringstream key;
     key << c.coupling << '|' << c.trackFile;
     for (const auto& p : c.probes) key << '|' << p.depth << ',' << p.lateral << ',' << p.x;
+    if (c.fieldOutputHz > 0) key << "|fields"; // a model with field rows is another model
     return key.str();
 }
 
@@ -165,6 +168,7 @@ ModelHashes prepareTrackModels(const std::vector<CaseSpec>& cases, const RunSett
             setup.cacheDir = run.cacheDir;
             setup.models = run.models;
             setup.probes = c.probes;
+            setup.fields = c.fieldOutputHz > 0;
             if (!quiet) {
                 std::fprintf(stderr, "preparing track model for %s (%s)\n", c.trackFile.c_str(),
                              c.coupling.c_str());
@@ -172,6 +176,9 @@ ModelHashes prepareTrackModels(const std::vector<CaseSpec>& cases, const RunSett
             }
             auto coupling = registry.makeTrackCoupling(c.coupling);
             modelHash[key] = coupling->prepare(setup).modelHash;
+            if (setup.fields && coupling->fieldSnapshots() == nullptr)
+                throw InputError(InputLocation{"case " + c.id, 0, kFieldOutputKey}, formatValue(c.fieldOutputHz),
+                                 "0 (none): coupling " + c.coupling + " reconstructs no fields");
             const std::string origin = coupling->summary().origin;
             if (!quiet && !origin.empty()) std::fprintf(stderr, "track model: %s\n", origin.c_str());
         } catch (const InputError&) {

@@ -1,6 +1,7 @@
 #include "plugins/track_subgrade/reduced_model_source.h"
 
 #include "track/assembly.h"
+#include "track/field_set.h"
 #include "track/model_definition.h"
 #include "track/reduced_model_cache.h"
 
@@ -24,7 +25,11 @@ std::vector<track::ProbePoint> placeProbes(const track::TrackDescription& desc,
     return points;
 }
 
-track::ReductionSettings couplingReductionSettings() { return track::ReductionSettings{}; }
+track::ReductionSettings couplingReductionSettings(bool fields) {
+    track::ReductionSettings settings;
+    settings.fields.enabled = fields;
+    return settings;
+}
 
 namespace {
 
@@ -46,7 +51,7 @@ std::shared_ptr<const track::ReducedModel> loadOrBuild(const track::TrackDescrip
     }
     const auto start = std::chrono::steady_clock::now();
     if (progress) progress("assembling the FE model", 0.0);
-    const track::FullModel full = track::buildFullModel(desc, points);
+    const track::FullModel full = track::buildFullModelWithFields(desc, points, settings.fields);
     auto model = std::make_shared<const track::ReducedModel>(track::reduceModel(full, settings, nullptr, progress));
     if (!cacheDir.empty()) {
         std::filesystem::create_directories(cacheDir);
@@ -65,10 +70,11 @@ std::shared_ptr<const track::ReducedModel> loadOrBuild(const track::TrackDescrip
 
 std::shared_ptr<const track::ReducedModel> loadOrBuildReducedModel(
     const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir,
-    ModelStore* store, ReducedModelOrigin* origin, const track::ReductionProgress& progress) {
+    ModelStore* store, ReducedModelOrigin* origin, const track::ReductionProgress& progress,
+    bool fields) {
     const track::TrackDescription desc = track::readTrackDescription(trackFile);
     const std::vector<track::ProbePoint> points = placeProbes(desc, probes);
-    const track::ReductionSettings settings = couplingReductionSettings();
+    const track::ReductionSettings settings = couplingReductionSettings(fields);
     const std::string hash = track::reducedModelDefinition(desc, points, settings).key;
 
     if (store == nullptr) return loadOrBuild(desc, points, settings, hash, cacheDir, origin, progress);

@@ -22,8 +22,9 @@ namespace trackbed::track_subgrade {
 std::vector<track::ProbePoint> placeProbes(const track::TrackDescription& desc,
                                            const std::vector<ProbeSpec>& probes);
 
-/// The reduction settings of coupled runs (the reduction's defaults).
-track::ReductionSettings couplingReductionSettings();
+/// The reduction settings of coupled runs (the reduction's defaults), with the field rows
+/// (track/field_set.h) when `fields`.
+track::ReductionSettings couplingReductionSettings(bool fields = false);
 
 /// What happened: "cache hit", or the reason of the miss and the build time.
 struct ReducedModelOrigin {
@@ -32,9 +33,10 @@ struct ReducedModelOrigin {
 };
 
 /// `store` (host-owned, may be null) shares the model between the cases of the process.
+/// `fields`: the model with field rows (another model, another cache file).
 std::shared_ptr<const track::ReducedModel> loadOrBuildReducedModel(
     const std::string& trackFile, const std::vector<ProbeSpec>& probes, const std::string& cacheDir,
     ModelStore* store, ReducedModelOrigin* origin = nullptr,
-    const track::ReductionProgress& progress = {});
+    const track::ReductionProgress& progress = {}, bool fields = false);
 
 } // namespace trackbed::track_subgrade

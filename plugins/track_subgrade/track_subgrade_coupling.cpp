@@ -66,7 +66,8 @@ PreparedTrack TrackSubgradeCoupling::prepare(const CouplingSetup& setup) {
     railLateralPosition_ = desc.rail.lateralPosition;
     ReducedModelOrigin origin;
     std::shared_ptr<const track::ReducedModel> reduced = loadOrBuildReducedModel(
-        setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin, setup.progress);
+        setup.trackFile, setup.probes, setup.cacheDir, setup.models, &origin, setup.progress,
+        setup.fields);
     origin_ = origin.how;
     CoupledTrack ct = prepareCoupledTrack(reduced, desc.fastener.spacing, setup.modalDamping,
                                           setup.models, handover.bays);
@@ -159,13 +160,17 @@ double TrackSubgradeCoupling::initialize(SimTK::State& state) const {
     return -meanDrop; // the run loop sinks every body of the train by this much
 }
 
-void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
+const ContactEvaluation& TrackSubgradeCoupling::evaluationOf(const SimTK::State& state) const {
     // The run loop checks, then samples, the same state: reuse check()'s evaluation.
     if (lastSampleTime_ != state.getTime() || !current_) {
         current_ = &force_->evaluationFor(state, lastSample_);
         lastSampleTime_ = state.getTime();
     }
-    const ContactEvaluation& e = *current_;
+    return *current_;
+}
+
+void TrackSubgradeCoupling::sample(const SimTK::State& state, CouplingSample& out) const {
+    const ContactEvaluation& e = evaluationOf(state);
     const auto& rm = *track_->reduced;
     const int nd = track_->dynamicCount;
     const Eigen::VectorXd sigma =
@@ -278,6 +283,43 @@ void TrackSubgradeCoupling::staticProbeResponse(const std::vector<int>& rail,
         sigmaZZ[p] = -sigma[p];
         uz[p] = u[p];
     }
+}
+
+FieldGeometry TrackSubgradeCoupling::fieldGeometry() const {
+    const track::FieldPoints& f = track_->reduced->fieldPoints;
+    FieldGeometry g;
+    for (const Eigen::Vector3d& p : f.points) g.points.push_back({p.x(), p.y(), p.z()});
+    g.quads = f.quads;
+    g.quadLayer = f.quadLayer;
+    g.layerNames = f.layerNames;
+    std::ostringstream d;
+    d << "nodes of the centreline and left-rail planes within " << couplingReductionSettings(true).fields.halfLength
+      << " m of the section at x = " << f.sectionX << " m, and of that section";
+    g.description = d.str();
+    return g;
+}
+
+void TrackSubgradeCoupling::sampleField(const SimTK::State& state, FieldSample& out) const {
+    // As sample()'s probes: rows · q_d + quasi-static part · rail-node loads; the rates from
+    // the dynamic coordinates alone, as the probes' az (the quasi-static coordinates carry no
+    // inertia).
+    const ContactEvaluation& e = evaluationOf(state);
+    const auto& rm = *track_->reduced;
+    const Eigen::Index nd = track_->dynamicCount;
+    Eigen::MatrixXd motion(nd, 3);
+    motion << e.qd, e.vd, e.ad;
+    const Eigen::MatrixXd u = rm.fieldDisplacementRows.leftCols(nd) * motion;
+    const Eigen::VectorXd u0 = u.col(0) + rm.quasiStaticFieldDisplacement * e.railLoads;
+    const Eigen::VectorXd s6 = rm.fieldStressRows.leftCols(nd) * e.qd + rm.quasiStaticFieldStress * e.railLoads;
+    const Eigen::VectorXd szz = rm.fieldStressZZRows.leftCols(nd) * e.qd + rm.quasiStaticFieldStressZZ * e.railLoads;
+    out.time = state.getTime();
+    out.displacement.assign(u0.data(), u0.data() + u0.size());
+    out.velocity.assign(u.col(1).data(), u.col(1).data() + u.rows());
+    out.acceleration.assign(u.col(2).data(), u.col(2).data() + u.rows());
+    out.stress.resize(static_cast<size_t>(s6.size()));
+    for (Eigen::Index i = 0; i < s6.size(); ++i) out.stress[i] = -s6[i]; // compression positive
+    out.sigmaZZ.resize(static_cast<size_t>(szz.size()));
+    for (Eigen::Index i = 0; i < szz.size(); ++i) out.sigmaZZ[i] = -szz[i];
 }
 
 CouplingSummary TrackSubgradeCoupling::summary() const {

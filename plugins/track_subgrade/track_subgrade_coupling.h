@@ -16,7 +16,8 @@ namespace trackbed::track_subgrade {
 
 class TrackSubgradeCoupling : public TrackCoupling,
                               private QuasiStaticResponse,
-                              private SecondOrderStates {
+                              private SecondOrderStates,
+                              private FieldSnapshots {
 public:
     /// `loadSection` false: every wheel rides the equivalent track (CoupledTrack::sectionLoaded).
     explicit TrackSubgradeCoupling(bool loadSection = true) : loadSection_(loadSection) {}
@@ -29,6 +30,10 @@ public:
     CouplingSummary summary() const override;
     const QuasiStaticResponse* quasiStatic() const override { return this; }
     const SecondOrderStates* secondOrderStates() const override { return this; }
+    /// When prepared with CouplingSetup::fields: the reduced model then carries field rows.
+    const FieldSnapshots* fieldSnapshots() const override {
+        return track_ && track_->reduced->hasFields() ? this : nullptr;
+    }
     /// The track block's bounds (after prepare) and the creep damping rate of the wheelsets
     /// at the case's speed and static loads (after build; creep_damping.h).
     LinearBlockBounds linearBlockBounds() const override {
@@ -41,6 +46,10 @@ private:
     void staticProbeResponse(const std::vector<int>& rail, const std::vector<double>& x,
                              const std::vector<double>& load, std::vector<double>& sigmaZZ,
                              std::vector<double>& uz) const override;
+    FieldGeometry fieldGeometry() const override;
+    void sampleField(const SimTK::State& state, FieldSample& out) const override;
+    /// The contact evaluation of `state`, the one check() or sample() made for it if any.
+    const ContactEvaluation& evaluationOf(const SimTK::State& state) const;
 
     CouplingSetup setup_;
     bool loadSection_ = true;

@@ -18,6 +18,7 @@
 // 3. report() writes tables, plots and the comparison with the study (study_report.cpp), and
 //    with two seeds or more the spread over them (seed_spread.cpp).
 #include "framework/api/data_files.h"
+#include "framework/api/field_output.h"
 #include "framework/api/output_format.h"
 #include "framework/api/scenario.h"
 #include "framework/api/plugin_api.h"
@@ -221,6 +222,9 @@ CaseSpec makeCase(const ParameterSet& p, const CaseFiles& files, const std::vect
     c.modalTrackDamping = p.string("track_damping") == "modal";
     c.outputRateHz = p.number("output_rate_hz");
     c.outputFormat = p.string(kOutputFormatKey);
+    // Every case asks for the model with field rows, so that one model serves the sweep; the
+    // quasi-static reference writes no fields (docs/fields.md).
+    c.fieldOutputHz = p.number(kFieldOutputKey);
     c.irregularity.enabled = !reference && p.boolean("irregularity");
     c.irregularity.fraClass = static_cast<int>(p.integer("fra_class"));
     c.irregularity.satoA = satoA;
@@ -305,6 +309,7 @@ public:
              "Verlet where it is stable at the step for the track model, else RK3", ""},
             {"output_rate_hz", T::Number, "2000", 10, 1e5, {}, "probe output rate (Hz)", "Hz"},
             outputFormatParameter(),
+            fieldOutputParameter(),
             // Where the run loop places the train (framework/api/case_spec.h RunGeometry); the
             // defaults are the run loop's own.
             {"lead_distance", T::Number, exactNumberText(RunGeometry{}.leadDistance), 0, 1000, {},
