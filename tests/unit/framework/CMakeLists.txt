@@ -85,3 +85,31 @@ target_compile_definitions(test_safety_ride_run PRIVATE TRACKBED_RESULTS_SAMPLE=
   TRACKBED_CLI="$<TARGET_FILE:trackbed>" SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/safety-ride-run")
 set_tests_properties(test_safety_ride_run PROPERTIES FIXTURES_REQUIRED results_sample)
 add_dependencies(test_safety_ride_run trackbed track_subgrade heavy_haul_study)
+
+# The field output (docs/fields.md) read back with VTK's own reader (python3-vtk9, for the
+# system Python: /usr/bin/python3, not an interpreter found first on PATH): a coupled run on a
+# 7.8 m cut of the small test track against its probes' histories (label ci: it builds that
+# track's model with field rows, about 15 s of one core, and runs 1.7 s of one wagon), the static
+# field of `trackbed static --field` against its printed probes, and the refusals of bad input.
+find_program(TRACKBED_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(_vtk_python_ok OFF)
+if(TRACKBED_VTK_PYTHON)
+  execute_process(COMMAND ${TRACKBED_VTK_PYTHON} -c "import vtk, numpy"
+                  RESULT_VARIABLE _vtk_python_status OUTPUT_QUIET ERROR_QUIET)
+  if(_vtk_python_status EQUAL 0)
+    set(_vtk_python_ok ON)
+  endif()
+endif()
+foreach(mode run static errors)
+  set(t test_field_output_${mode})
+  if(_vtk_python_ok)
+    add_test(NAME ${t}
+      COMMAND ${TRACKBED_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_field_output.py ${mode}
+              $<TARGET_FILE:trackbed> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/field-output)
+  else()
+    # No silent skip: the field output stays checked, or the run says what is missing.
+    add_test(NAME ${t} COMMAND sh -c "echo '/usr/bin/python3 with vtk and numpy not found (python3-vtk9): run scripts/setup.sh' >&2; exit 1")
+  endif()
+endforeach()
+set_tests_properties(test_field_output_run PROPERTIES LABELS ci TIMEOUT 300)
+set_tests_properties(test_field_output_static test_field_output_errors PROPERTIES LABELS unit TIMEOUT 120)

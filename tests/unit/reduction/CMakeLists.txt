@@ -35,6 +35,10 @@ trackbed_add_gtest(test_reduction_reproducibility LABEL unit
   SOURCES test_reduction_reproducibility.cpp LIBRARIES trackbed_reduction_test_models)
 trackbed_add_gtest(test_reduction_cache LABEL unit SOURCES test_reduced_model_cache.cpp
   LIBRARIES trackbed_reduction_test_models)
+# Field rows (track/field_set.h): the small test track's planes, statics of the split on the
+# stand-in, the settings' text without fields, the cache (a few seconds).
+trackbed_add_gtest(test_reduction_field_rows LABEL unit SOURCES test_field_rows.cpp
+  LIBRARIES trackbed_reduction_test_models)
 # The model-code version in the cache key changes when an element or recovery constant does.
 add_test(NAME test_reduction_model_code_version
   COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/TrackbedModelCodeVersion.cmake
