@@ -34,9 +34,9 @@ namespace trackbed::track {
 struct FieldSetSpec {
     bool enabled = false;
     /// Half the length (m) of the longitudinal planes about the section. 6 m: the 12 m window
-    /// holds the bogie pair of two neighbouring wagons (1.83 + 3.8 + 1.83 m axle spacings) with
-    /// 2 m to spare on each side, at 2 052 nodes on the default track (docs/fields.md, sizes);
-    /// the whole 40 m planes would be three times that.
+    /// holds the four wheelsets of two neighbouring wagons' bogies (5.6 m from first to last on
+    /// the 30 t wagon) with 3 m to spare on each side, at 2 052 nodes on the default track
+    /// (docs/fields.md, sizes); the whole 40 m planes would be three times that.
     double halfLength = 6.0;
 
     /// Canonical text (appended to ReductionSettings::describe when enabled).

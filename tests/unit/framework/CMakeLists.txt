@@ -94,7 +94,7 @@ add_dependencies(test_safety_ride_run trackbed track_subgrade heavy_haul_study)
 find_program(TRACKBED_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(_vtk_python_ok OFF)
 if(TRACKBED_VTK_PYTHON)
-  execute_process(COMMAND ${TRACKBED_VTK_PYTHON} -c "import vtk, numpy"
+  execute_process(COMMAND ${TRACKBED_VTK_PYTHON} -c "import vtk, numpy, jsonschema"
                   RESULT_VARIABLE _vtk_python_status OUTPUT_QUIET ERROR_QUIET)
   if(_vtk_python_status EQUAL 0)
     set(_vtk_python_ok ON)
@@ -108,7 +108,7 @@ foreach(mode run static errors)
               $<TARGET_FILE:trackbed> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/field-output)
   else()
     # No silent skip: the field output stays checked, or the run says what is missing.
-    add_test(NAME ${t} COMMAND sh -c "echo '/usr/bin/python3 with vtk and numpy not found (python3-vtk9): run scripts/setup.sh' >&2; exit 1")
+    add_test(NAME ${t} COMMAND sh -c "echo '/usr/bin/python3 with vtk, numpy and jsonschema not found (python3-vtk9, python3-jsonschema): run scripts/setup.sh' >&2; exit 1")
   endif()
 endforeach()
 set_tests_properties(test_field_output_run PROPERTIES LABELS ci TIMEOUT 300)

@@ -14,7 +14,7 @@ Usage: check_field_output.py MODE TRACKBED SOURCE_DIR WORK_DIR
   MODE errors  bad field_output values and a bad --field path: exit 2, one message naming
                the key and the value, nothing written.
 
-Run with the system Python (/usr/bin/python3), which has python3-vtk9.
+Run with the system Python (/usr/bin/python3), which has python3-vtk9 (and python3-jsonschema).
 """
 import json
 import os
@@ -23,6 +23,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import jsonschema
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
@@ -97,6 +98,13 @@ def check_run(trackbed, source_dir, work):
     summary = json.load(open(os.path.join(case, "summary.json")))
     if summary["inputs"].get("field_output_hz") != 100:
         fail("inputs.field_output_hz is %r" % summary["inputs"].get("field_output_hz"))
+    if not summary["timing"].get("fields_s", 0) > 0:
+        fail("timing.fields_s is %r" % summary["timing"].get("fields_s"))
+    # The keys a case with fields adds are those the schema describes.
+    schema = json.load(open(os.path.join(source_dir, "docs", "schema", "case-summary.schema.json")))
+    errors = list(jsonschema.Draft202012Validator(schema).iter_errors(summary))
+    if errors:
+        fail("summary.json with fields does not validate: %s" % errors[0].message)
     with open(os.path.join(case, "histories.csv")) as f:
         columns = f.readline().strip().split(",")
     values = np.loadtxt(os.path.join(case, "histories.csv"), delimiter=",", skiprows=1)
