@@ -5,7 +5,8 @@
 // plugin side; the host's proxy (framework/plugin/track_coupling_proxy.h) implements
 // TrackCoupling, and the capabilities, on top of the port and throws the host's own exceptions.
 //
-// The capabilities (quasiStatic(), secondOrderStates(), batchedProbeTensors()) are objects of the plugin: the port asks
+// The capabilities (quasiStatic(), secondOrderStates(), batchedProbeTensors(), fieldSnapshots())
+// are objects of the plugin: the port asks
 // whether the coupling has one and calls it itself, so the host never calls them directly.
 //
 // Not through a port: Simbody calls the force elements that build() adds, and the plugin calls
@@ -55,6 +56,11 @@ public:
     /// Its deferProbeTensors() and completeProbeTensors(); failures without it.
     virtual BoundaryStatus deferProbeTensors(bool on) const noexcept = 0;
     virtual BoundaryStatus completeProbeTensors(std::vector<CouplingSample>& samples) const noexcept = 0;
+    /// Whether the coupling has the FieldSnapshots capability now; its methods (failures
+    /// when it does not have it).
+    virtual BoundaryStatus hasFieldSnapshots(bool& out) const noexcept = 0;
+    virtual BoundaryStatus fieldGeometry(FieldGeometry& out) const noexcept = 0;
+    virtual BoundaryStatus sampleField(const SimTK::State& state, FieldSample& out) const noexcept = 0;
 };
 
 /// The plugin side of a TrackCouplingPort: calls the plugin's TrackCoupling, catches on the
@@ -120,6 +126,15 @@ public:
         return callGuarded([&] {
             required(coupling_->batchedProbeTensors(), "BatchedProbeTensors").completeProbeTensors(samples);
         });
+    }
+    BoundaryStatus hasFieldSnapshots(bool& out) const noexcept override {
+        return callGuarded([&] { out = coupling_->fieldSnapshots() != nullptr; });
+    }
+    BoundaryStatus fieldGeometry(FieldGeometry& out) const noexcept override {
+        return callGuarded([&] { out = required(coupling_->fieldSnapshots(), "FieldSnapshots").fieldGeometry(); });
+    }
+    BoundaryStatus sampleField(const SimTK::State& state, FieldSample& out) const noexcept override {
+        return callGuarded([&] { required(coupling_->fieldSnapshots(), "FieldSnapshots").sampleField(state, out); });
     }
 
 private:

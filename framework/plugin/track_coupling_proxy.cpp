@@ -70,6 +70,12 @@ const BatchedProbeTensors* TrackCouplingProxy::batchedProbeTensors() const {
     return has ? &batchedTensors_ : nullptr;
 }
 
+const FieldSnapshots* TrackCouplingProxy::fieldSnapshots() const {
+    bool has = false;
+    expectOk(port_->hasFieldSnapshots(has), "fieldSnapshots");
+    return has ? &fieldSnapshots_ : nullptr;
+}
+
 LinearBlockBounds TrackCouplingProxy::linearBlockBounds() const {
     LinearBlockBounds out;
     expectOk(port_->linearBlockBounds(out), "linearBlockBounds");
@@ -100,6 +106,17 @@ void TrackCouplingProxy::BatchedTensorsProxy::completeProbeTensors(
     std::vector<CouplingSample>& samples) const {
     owner_.expectOk(owner_.port_->completeProbeTensors(samples),
                     "batchedProbeTensors()->completeProbeTensors");
+}
+
+FieldGeometry TrackCouplingProxy::FieldSnapshotsProxy::fieldGeometry() const {
+    FieldGeometry out;
+    owner_.expectOk(owner_.port_->fieldGeometry(out), "fieldSnapshots()->fieldGeometry");
+    return out;
+}
+
+void TrackCouplingProxy::FieldSnapshotsProxy::sampleField(const SimTK::State& state,
+                                                           FieldSample& out) const {
+    owner_.expectOk(owner_.port_->sampleField(state, out), "fieldSnapshots()->sampleField");
 }
 
 } // namespace trackbed

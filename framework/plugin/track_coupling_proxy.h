@@ -35,6 +35,7 @@ public:
     const QuasiStaticResponse* quasiStatic() const override;
     const SecondOrderStates* secondOrderStates() const override;
     const BatchedProbeTensors* batchedProbeTensors() const override;
+    const FieldSnapshots* fieldSnapshots() const override;
     LinearBlockBounds linearBlockBounds() const override;
 
 private:
@@ -66,6 +67,15 @@ private:
     private:
         const TrackCouplingProxy& owner_;
     };
+    class FieldSnapshotsProxy final : public FieldSnapshots {
+    public:
+        explicit FieldSnapshotsProxy(const TrackCouplingProxy& owner) : owner_(owner) {}
+        FieldGeometry fieldGeometry() const override;
+        void sampleField(const SimTK::State& state, FieldSample& out) const override;
+
+    private:
+        const TrackCouplingProxy& owner_;
+    };
 
     void expectOk(const BoundaryStatus& status, const char* method) const;
 
@@ -74,6 +84,7 @@ private:
     QuasiStaticProxy quasiStatic_{*this};
     SecondOrderProxy secondOrder_{*this};
     BatchedTensorsProxy batchedTensors_{*this};
+    FieldSnapshotsProxy fieldSnapshots_{*this};
 };
 
 } // namespace trackbed
