@@ -1,6 +1,7 @@
 // The plain-text and Markdown renderings of `trackbed check`'s result (code_checks.h). The
 // numbers are those of the JSON, rounded for reading; the JSON keeps them in full.
 #include "framework/run/code_checks.h"
+#include "framework/run/report_markdown.h"
 
 #include <cstdarg>
 #include <cstdio>
@@ -54,20 +55,7 @@ struct Table {
         for (const auto& r : rows) line(r);
         return s.str();
     }
-    std::string markdown() const {
-        std::ostringstream s;
-        auto line = [&](const std::vector<std::string>& cells) {
-            s << '|';
-            for (const auto& c : cells) s << ' ' << c << " |";
-            s << '\n';
-        };
-        line(header);
-        s << '|';
-        for (size_t i = 0; i < header.size(); ++i) s << "---|";
-        s << '\n';
-        for (const auto& r : rows) line(r);
-        return s.str();
-    }
+    std::string markdown() const { return report_markdown::Table{header, rows}.text(); }
 };
 
 /// One section: a title line, lines of text under it, and tables.
