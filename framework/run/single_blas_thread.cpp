@@ -18,6 +18,11 @@ struct OpenBlas {
     bool found() const { return get != nullptr && set != nullptr; }
 };
 
+const OpenBlas& openBlas() {
+    static const OpenBlas blas;
+    return blas;
+}
+
 std::mutex guardMutex;
 int guards = 0;
 int savedThreads = 0;
@@ -25,7 +30,7 @@ int savedThreads = 0;
 } // namespace
 
 SingleBlasThread::SingleBlasThread() {
-    static const OpenBlas blas;
+    const OpenBlas& blas = openBlas();
     const std::lock_guard<std::mutex> lock(guardMutex);
     if (guards++ == 0 && blas.found()) {
         savedThreads = blas.get();
@@ -34,7 +39,7 @@ SingleBlasThread::SingleBlasThread() {
 }
 
 SingleBlasThread::~SingleBlasThread() {
-    static const OpenBlas blas;
+    const OpenBlas& blas = openBlas();
     const std::lock_guard<std::mutex> lock(guardMutex);
     if (--guards == 0 && blas.found() && savedThreads > 1) blas.set(savedThreads);
 }
